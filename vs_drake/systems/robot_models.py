@@ -1,0 +1,186 @@
+"""Robot models R(z) of Section 3: a zero-order hold at T_h followed by the low level.
+
+Each model is a small Diagram named like Fig. 3's R(z) block: ``command_hold``
+(ZOH_Th, Drake's ZeroOrderHold) samples the kinematic command ẋ_rCont(k) at t_k and
+holds it over [t_k, t_{k+1}); ``low_level`` turns the held command into the robot
+position. Three low levels are provided:
+
+- ``integrator``: the discrete kinematic framework, R(z) = Int(z) = T_h/(z − 1);
+- ``continuous_integrator``: the continuous kinematic plant 1/s (Drake Integrator);
+- ``transfer_function``: the dynamic framework at T_s = T_h/n,
+  R_Ts(z) = T_s/(z − 1)·N(z)/D(z), by default Eq. (35).
+
+Ports: input ``velocity_command`` (the step-k command, unsampled), outputs
+``position`` (x_r, exact at every sample instant) and ``held_command`` (the command
+being applied).
+
+Why the discrete low levels use a look-ahead output: Drake applies all discrete
+updates due at an instant simultaneously, from the values *before* that instant.
+At t_j the hold still outputs the command of the interval that just ended, so the
+low level's update σ(j) = A σ(j−1) + B u(j−1) leaves σ at the state of step j. Its
+output is y = C(A σ + B u_held) + x_r0, the state one step further along the held
+input: evaluated at t_j before the updates it is exactly x_r(j) = C σ(j) + x_r0,
+with no extra sample of delay, and it has no feedthrough from the controller (only
+from the hold), so the loop has no algebraic cycle. Between sample instants it
+already shows the value the next sample will read.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import AffineSystem, Integrator, ZeroOrderHold
+
+from vs_drake.systems._validation import check_axis_vector, check_period, check_size
+
+__all__ = [
+    "RobotModel",
+    "make_integrator_robot",
+    "make_continuous_integrator_robot",
+    "make_transfer_function_robot",
+    "position_realization",
+    "EQ35_NUMERATOR",
+    "EQ35_DENOMINATOR",
+]
+
+# Eq. (35): the unit-gain second-order velocity response (20 % overshoot, settling in
+# 20·T_s) of the low-level loop, as polynomials in z (highest power first).
+EQ35_NUMERATOR = (0.125, 0.1057)
+EQ35_DENOMINATOR = (1.0, -1.3758, 0.6065)
+
+
+class RobotModel(Diagram):
+    """A command hold at ``kinematic_period_s`` followed by a low-level plant."""
+
+    def __init__(self, *, kinematic_period_s: float, low_level, low_level_period_s, size: int):
+        super().__init__()
+        builder = DiagramBuilder()
+        hold = builder.AddNamedSystem("command_hold", ZeroOrderHold(kinematic_period_s, size))
+        plant = builder.AddNamedSystem("low_level", low_level)
+        builder.Connect(hold.get_output_port(), plant.get_input_port())
+        builder.ExportInput(hold.get_input_port(), "velocity_command")
+        builder.ExportOutput(plant.get_output_port(), "position")
+        builder.ExportOutput(hold.get_output_port(), "held_command")
+        builder.BuildInto(self)
+        self.set_name("robot")
+        self.kinematic_period_s = kinematic_period_s
+        self.low_level_period_s = low_level_period_s  # None for a continuous plant
+        self.size = size
+
+
+def position_realization(period_s: float, numerator: Sequence[float], denominator: Sequence[float]):
+    r"""State space (A, B, C) of x(z)/u(z) = T/(z − 1)·N(z)/D(z).
+
+    The state is [p, s_v]: p the position, s_v the controllable-canonical state of the
+    velocity response G(z) = N(z)/D(z) (proper: deg N <= deg D), so that "at rest at
+    p0" is simply [p0, 0]:
+
+    .. math::
+
+        v(j) = C_v s_v(j) + D_v u(j), \quad s_v(j+1) = A_v s_v(j) + B_v u(j), \quad
+        p(j+1) = p(j) + T\,v(j).
+    """
+    num = np.trim_zeros(np.asarray(numerator, dtype=float), "f")
+    den = np.trim_zeros(np.asarray(denominator, dtype=float), "f")
+    if den.size == 0:
+        raise ValueError(f"denominator must have a non-zero coefficient, got {list(denominator)}")
+    if num.size == 0:
+        raise ValueError(f"numerator must have a non-zero coefficient, got {list(numerator)}")
+    if num.size > den.size:
+        raise ValueError(
+            f"numerator {list(numerator)} has a higher degree than denominator"
+            f" {list(denominator)}: the velocity response must be proper"
+        )
+    num = np.concatenate([np.zeros(den.size - num.size), num]) / den[0]
+    den = den / den[0]
+    order = den.size - 1
+    d_v = num[0]
+    c_v = num[1:] - d_v * den[1:]
+    a_v = np.zeros((order, order))
+    if order:
+        a_v[0, :] = -den[1:]
+        a_v[1:, :-1] = np.eye(order - 1)
+    b_v = np.zeros((order, 1))
+    if order:
+        b_v[0, 0] = 1.0
+    a = np.zeros((order + 1, order + 1))
+    a[0, 0] = 1.0
+    a[0, 1:] = period_s * c_v
+    a[1:, 1:] = a_v
+    b = np.vstack([[[period_s * d_v]], b_v])
+    c = np.zeros((1, order + 1))
+    c[0, 0] = 1.0
+    return a, b, c
+
+
+def _look_ahead_system(a, b, c, *, period_s: float, initial_position: np.ndarray):
+    """AffineSystem σ ← Aσ + Bu, y = C(Aσ + Bu) + x_r0, one copy per axis."""
+    size = initial_position.size
+    eye = np.eye(size)
+    a_all, b_all, c_all = np.kron(eye, a), np.kron(eye, b), np.kron(eye, c)
+    return AffineSystem(
+        A=a_all,
+        B=b_all,
+        f0=np.zeros(a_all.shape[0]),
+        C=c_all @ a_all,
+        D=c_all @ b_all,
+        y0=initial_position,
+        time_period=period_s,
+    )
+
+
+def make_integrator_robot(*, kinematic_period_s: float, initial_position=0.0, size: int = 1):
+    """The discrete kinematic framework: R(z) = Int(z) = T_h/(z − 1) (Section 3.1)."""
+    period = check_period("kinematic_period_s", kinematic_period_s)
+    size = check_size(size)
+    x0 = check_axis_vector("initial_position", initial_position, size)
+    a, b, c = position_realization(period, [1.0], [1.0])
+    plant = _look_ahead_system(a, b, c, period_s=period, initial_position=x0)
+    return RobotModel(
+        kinematic_period_s=period, low_level=plant, low_level_period_s=period, size=size
+    )
+
+
+def make_continuous_integrator_robot(
+    *, kinematic_period_s: float, initial_position=0.0, size: int = 1
+):
+    """The continuous kinematic plant ẋ_r = ẋ_rCont, integrated through the hold."""
+    period = check_period("kinematic_period_s", kinematic_period_s)
+    size = check_size(size)
+    x0 = check_axis_vector("initial_position", initial_position, size)
+    plant = Integrator(size)
+    plant.set_default_integral_value(x0)
+    return RobotModel(
+        kinematic_period_s=period, low_level=plant, low_level_period_s=None, size=size
+    )
+
+
+def make_transfer_function_robot(
+    *,
+    kinematic_period_s: float,
+    low_level_period_s: float,
+    numerator: Sequence[float] = EQ35_NUMERATOR,
+    denominator: Sequence[float] = EQ35_DENOMINATOR,
+    initial_position=0.0,
+    size: int = 1,
+):
+    """The dynamic framework: R_Ts(z) = T_s/(z − 1)·N(z)/D(z) at T_s, default Eq. (35).
+
+    ``kinematic_period_s`` must be an exact integer multiple of ``low_level_period_s``
+    in floating point (see :func:`vs_drake.timing.commensurate_periods`).
+    """
+    slow = check_period("kinematic_period_s", kinematic_period_s)
+    fast = check_period("low_level_period_s", low_level_period_s)
+    ratio = round(slow / fast)
+    if ratio < 1 or ratio * fast != slow:
+        raise ValueError(
+            f"kinematic_period_s {slow!r} must be an exact multiple of low_level_period_s"
+            f" {fast!r}; build the pair with vs_drake.timing.commensurate_periods"
+        )
+    size = check_size(size)
+    x0 = check_axis_vector("initial_position", initial_position, size)
+    a, b, c = position_realization(fast, numerator, denominator)
+    plant = _look_ahead_system(a, b, c, period_s=fast, initial_position=x0)
+    return RobotModel(kinematic_period_s=slow, low_level=plant, low_level_period_s=fast, size=size)
