@@ -1,0 +1,197 @@
+"""The ``vs-drake`` command line: simulate, reproduce, diagram, scenarios.
+
+Every error a user can cause (a bad field, a missing file, an unsafe expression)
+prints one line ``vs-drake: error: …`` and exits with status 2, writing nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["main"]
+
+EXIT_USAGE = 2
+
+
+class UsageError(Exception):
+    """A user mistake: reported in one line, exit status 2."""
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.handler(args)
+    except UsageError as error:
+        print(f"vs-drake: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("vs-drake: interrupted", file=sys.stderr)
+        return 130
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="vs-drake",
+        description="Visual servoing with delayed images (Perez-Vidal et al., 2009) on Drake.",
+    )
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    simulate = commands.add_parser(
+        "simulate",
+        help="simulate one scenario and write its samples as CSV",
+        description="Simulate a scenario (a YAML file, a packaged name such as fig6c, or the"
+        " defaults) and write one CSV row per T_h sample: t,x_t,x_r,dx,dx_ref,u.",
+    )
+    simulate.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
+    _add_set_option(simulate)
+    simulate.add_argument("--csv", metavar="OUT.csv", help="write the samples here")
+    simulate.set_defaults(handler=_simulate)
+
+    reproduce = commands.add_parser(
+        "reproduce",
+        help="reproduce the paper's figures and a summary of its claims",
+        description="Simulate the paper's figures, write <figure>.png and summary.csv"
+        " (one row per panel and scheme: stability verdict, max |error| over the last 5 s,"
+        " the claim it checks and whether it reproduced).",
+    )
+    reproduce.add_argument(
+        "figures", nargs="*", default=["all"], metavar="FIGURE", help="fig5 fig6 fig7 or all"
+    )
+    reproduce.add_argument("--out", default="out", metavar="DIR", help="output folder (./out)")
+    reproduce.add_argument("--quick", action="store_true", help="short runs, for smoke tests")
+    reproduce.set_defaults(handler=_reproduce)
+
+    diagram = commands.add_parser(
+        "diagram",
+        help="export a scenario's diagram to Graphviz",
+        description="Write the Graphviz text of a scenario's diagram (--dot) and optionally an"
+        " SVG rendered by Graphviz's dot (--svg); --paper DIR writes the paper's Figs. 1-2"
+        " diagrams (kinematic and Eq. 35 frameworks) as committed in diagrams/.",
+    )
+    diagram.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
+    _add_set_option(diagram)
+    diagram.add_argument("--dot", metavar="FILE", help="write the Graphviz text here")
+    diagram.add_argument("--svg", metavar="FILE", help="render an SVG here (needs graphviz)")
+    diagram.add_argument("--paper", metavar="DIR", help="write the paper's diagrams into DIR")
+    diagram.set_defaults(handler=_diagram)
+
+    scenarios = commands.add_parser("scenarios", help="list the packaged scenarios")
+    scenarios.set_defaults(handler=_scenarios)
+    return parser
+
+
+def _add_set_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="override a scenario field, e.g. --set K=15 --set scheme=corke (repeatable)",
+    )
+
+
+def _load(args):
+    from vs_drake.scenario import ScenarioError, load_scenario
+
+    try:
+        return load_scenario(args.scenario, args.set)
+    except ScenarioError as error:
+        raise UsageError(str(error)) from None
+
+
+def _simulate(args) -> int:
+    scenario = _load(args)
+    from vs_drake.simulate import simulate, write_csv
+
+    result = simulate(scenario)
+    if args.csv:
+        write_csv(result, args.csv)
+    status = (
+        f"diverged at t={result.diverged_at:.6g} s"
+        if result.diverged
+        else f"max |error| over the last 5 s = {result.max_abs_error(5.0):.6g} m"
+    )
+    print(
+        f"{scenario.scheme}, {scenario.robot}: {result.t.size} samples to t={result.t[-1]:.6g} s,"
+        f" {status} ({result.wall_time_s:.3f} s wall)",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _reproduce(args) -> int:
+    from vs_drake.figures import FIGURES
+    from vs_drake.simulate import write_rows_atomically
+
+    requested = list(FIGURES) if "all" in args.figures else args.figures
+    unknown = [f for f in requested if f not in FIGURES]
+    if unknown:
+        raise UsageError(f"figure: unknown {unknown[0]!r} (known: {', '.join(FIGURES)}, all)")
+    out = Path(args.out)
+    from vs_drake.figures.paper_panels import SUMMARY_COLUMNS
+
+    rows, start = [], time.perf_counter()
+    for name in requested:
+        print(f"{name}:", file=sys.stderr)
+        rows += FIGURES[name].run(out, quick=args.quick)
+    write_rows_atomically(
+        out / "summary.csv", SUMMARY_COLUMNS, ([row[c] for c in SUMMARY_COLUMNS] for row in rows)
+    )
+    failed = [r for r in rows if r["reproduced"] != "yes"]
+    print(
+        f"wrote {', '.join(f'{n}.png' for n in requested)} and summary.csv to {out}/ in"
+        f" {time.perf_counter() - start:.1f} s; {len(rows) - len(failed)}/{len(rows)} claims"
+        " reproduced",
+        file=sys.stderr,
+    )
+    for row in failed:
+        print(f"  not reproduced: {row['figure']}{row['panel']} {row['scheme']}: {row['claim']}",
+              file=sys.stderr)
+    return 0
+
+
+def _diagram(args) -> int:
+    from vs_drake.graphviz import GraphvizUnavailable, diagram_dot, render_svg
+
+    if args.paper:
+        from vs_drake.paper_diagrams import write_paper_diagrams
+
+        try:
+            written = write_paper_diagrams(Path(args.paper))
+        except GraphvizUnavailable as error:
+            raise UsageError(str(error)) from None
+        for path in written:
+            print(f"wrote {path}", file=sys.stderr)
+        return 0
+    if not (args.dot or args.svg):
+        raise UsageError("diagram: give --dot FILE and/or --svg FILE (or --paper DIR)")
+    scenario = _load(args)
+    from vs_drake.builder import build_diagram
+
+    text = diagram_dot(build_diagram(scenario))
+    if args.svg:
+        try:
+            render_svg(text, args.svg)
+        except GraphvizUnavailable as error:
+            raise UsageError(str(error)) from None
+    if args.dot:
+        from vs_drake.paper_diagrams import write_text_atomically
+
+        write_text_atomically(Path(args.dot), text)
+    return 0
+
+
+def _scenarios(args) -> int:
+    from vs_drake.scenario import load_scenario, packaged_scenario_names
+
+    for name in packaged_scenario_names():
+        print(f"{name:10s} {load_scenario(name).name}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
