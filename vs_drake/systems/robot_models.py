@@ -28,6 +28,7 @@ already shows the value the next sample will read.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from fractions import Fraction
 
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
@@ -84,6 +85,9 @@ def position_realization(period_s: float, numerator: Sequence[float], denominato
     """
     num = np.trim_zeros(np.asarray(numerator, dtype=float), "f")
     den = np.trim_zeros(np.asarray(denominator, dtype=float), "f")
+    if not (np.all(np.isfinite(num)) and np.all(np.isfinite(den))):
+        raise ValueError(f"numerator and denominator must be finite, got {list(numerator)},"
+                         f" {list(denominator)}")
     if den.size == 0:
         raise ValueError(f"denominator must have a non-zero coefficient, got {list(denominator)}")
     if num.size == 0:
@@ -169,12 +173,13 @@ def make_transfer_function_robot(
     """The dynamic framework: R_Ts(z) = T_s/(z − 1)·N(z)/D(z) at T_s, default Eq. (35).
 
     ``kinematic_period_s`` must be an exact integer multiple of ``low_level_period_s``
-    in floating point (see :func:`vs_drake.timing.commensurate_periods`).
+    in real arithmetic, not just after rounding, so that every k·T_h is a fast
+    instant (see :func:`vs_drake.timing.commensurate_periods`).
     """
     slow = check_period("kinematic_period_s", kinematic_period_s)
     fast = check_period("low_level_period_s", low_level_period_s)
     ratio = round(slow / fast)
-    if ratio < 1 or ratio * fast != slow:
+    if ratio < 1 or Fraction(slow) != ratio * Fraction(fast):
         raise ValueError(
             f"kinematic_period_s {slow!r} must be an exact multiple of low_level_period_s"
             f" {fast!r}; build the pair with vs_drake.timing.commensurate_periods"
