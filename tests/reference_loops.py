@@ -42,7 +42,9 @@ def reference_loop(
     def at(signal, k):  # at rest before t = 0
         return signal[max(k, 0)]
 
-    fast = _FastRobot(Th / n, numerator, denominator, x_r0) if robot == "transfer_function" else None
+    fast = (
+        _FastRobot(Th / n, numerator, denominator, x_r0) if robot == "transfer_function" else None
+    )
     position = x_r0
     for k in range(steps + 1):
         x_r[k] = position

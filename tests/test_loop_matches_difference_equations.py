@@ -41,10 +41,18 @@ CASES = [
 
 
 @pytest.mark.parametrize("scheme,robot,K,d,n,target,dx_ref,extra", CASES)
-def test_drake_trajectory_equals_difference_equations(scheme, robot, K, d, n, target, dx_ref, extra):
+def test_drake_trajectory_equals_difference_equations(
+    scheme, robot, K, d, n, target, dx_ref, extra
+):
     overrides = [
-        f"scheme={scheme}", f"robot={robot}", f"K={K}", f"d={d}", f"n={n}",
-        f"target={TARGETS[target]}", f"dx_ref={dx_ref}", "t_final=8",
+        f"scheme={scheme}",
+        f"robot={robot}",
+        f"K={K}",
+        f"d={d}",
+        f"n={n}",
+        f"target={TARGETS[target]}",
+        f"dx_ref={dx_ref}",
+        "t_final=8",
     ] + [f"{key}={value}" for key, value in extra.items()]
     scenario = load_scenario(None, overrides)
     result = simulate(scenario)
@@ -75,8 +83,10 @@ def test_drake_trajectory_equals_difference_equations(scheme, robot, K, d, n, ta
 
 def test_one_extra_sample_of_delay_would_be_detected():
     """The oracle comparison is sharp: the same loop with d + 1 differs by far more than 1e-9."""
-    scenario = load_scenario(None, ["scheme=corke", "robot=integrator", "K=5", "d=2",
-                                    "target=2*cos(pi/2*t)", "t_final=8"])
+    scenario = load_scenario(
+        None,
+        ["scheme=corke", "robot=integrator", "K=5", "d=2", "target=2*cos(pi/2*t)", "t_final=8"],
+    )
     result = simulate(scenario)
     _, _, x_r_delayed_more, _ = reference_loop(
         "corke", K=5.0, Th=0.04, d=3, target=scenario.target_expression(), t_final=8.0
@@ -89,5 +99,6 @@ def test_discrete_integrator_reproduces_x_r_update_exactly():
     scenario = load_scenario("fig5a", ["scheme=corke", "t_final=5"])
     result = simulate(scenario)
     period = scenario.periods().kinematic_s
-    np.testing.assert_allclose(result.x_r[1:], result.x_r[:-1] + period * result.u[:-1],
-                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        result.x_r[1:], result.x_r[:-1] + period * result.u[:-1], rtol=0, atol=1e-12
+    )

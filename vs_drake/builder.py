@@ -99,7 +99,9 @@ def build_diagram(scenario: Scenario) -> Diagram:
     builder.Connect(delay.GetOutputPort("delayed_robot_position"), reconstruction.get_input_port(1))
     x_t_delayed = reconstruction.get_output_port()
     builder.Connect(x_t_delayed, predictor.GetInputPort("delayed_target_position"))
-    builder.Connect(delay.GetOutputPort("delayed_valid"), predictor.GetInputPort("measurement_valid"))
+    builder.Connect(
+        delay.GetOutputPort("delayed_valid"), predictor.GetInputPort("measurement_valid")
+    )
     builder.Connect(x_t, predictor.GetInputPort("true_target_position"))
 
     signals = {
@@ -113,7 +115,9 @@ def build_diagram(scenario: Scenario) -> Diagram:
     for index in range(controller.num_input_ports()):
         port = controller.get_input_port(index)
         builder.Connect(signals[port.get_name()], port)
-    builder.Connect(controller.GetOutputPort("velocity_command"), robot.GetInputPort("velocity_command"))
+    builder.Connect(
+        controller.GetOutputPort("velocity_command"), robot.GetInputPort("velocity_command")
+    )
 
     exports = {
         "target_position": x_t,

@@ -149,20 +149,22 @@ def _reproduce(args) -> int:
         file=sys.stderr,
     )
     for row in failed:
-        print(f"  not reproduced: {row['figure']}{row['panel']} {row['scheme']}: {row['claim']}",
-              file=sys.stderr)
+        print(
+            f"  not reproduced: {row['figure']}{row['panel']} {row['scheme']}: {row['claim']}",
+            file=sys.stderr,
+        )
     return 0
 
 
 def _diagram(args) -> int:
-    from vs_drake.graphviz import GraphvizUnavailable, diagram_dot, render_svg
+    from vs_drake.graphviz import GraphvizError, diagram_dot, render_svg
 
     if args.paper:
         from vs_drake.paper_diagrams import write_paper_diagrams
 
         try:
             written = write_paper_diagrams(Path(args.paper))
-        except GraphvizUnavailable as error:
+        except GraphvizError as error:
             raise UsageError(str(error)) from None
         for path in written:
             print(f"wrote {path}", file=sys.stderr)
@@ -176,7 +178,7 @@ def _diagram(args) -> int:
     if args.svg:
         try:
             render_svg(text, args.svg)
-        except GraphvizUnavailable as error:
+        except GraphvizError as error:
             raise UsageError(str(error)) from None
     if args.dot:
         from vs_drake.paper_diagrams import write_text_atomically

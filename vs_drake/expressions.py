@@ -96,9 +96,13 @@ class _Parser:
                 break
             match = _TOKEN.match(text, pos)
             if match is None or match.end() == pos:
+                # Reported when the parser reaches it, so that an earlier mistake (an
+                # unknown name, say) is the one named.
                 bad = text[pos:].lstrip()[:1]
                 where = len(text) - len(text[pos:].lstrip())
-                raise ExpressionError(f"unexpected character {bad!r} at position {where} in {text!r}")
+                message = f"unexpected character {bad!r} at position {where} in {text!r}"
+                tokens.append(("error", message, where))
+                break
             kind = match.lastgroup
             tokens.append((kind, match.group(kind), match.start(kind)))
             pos = match.end()
@@ -108,14 +112,18 @@ class _Parser:
 
     def parse(self):
         node = self._sum()
-        if self._pos != len(self._tokens):
-            _, value, where = self._tokens[self._pos]
+        token = self._peek()
+        if token is not None:
+            _, value, where = token
             raise ExpressionError(f"unexpected {value!r} at position {where} in {self._text!r}")
         return node
 
     # -- token helpers ---------------------------------------------------------------
     def _peek(self) -> tuple[str, str, int] | None:
-        return self._tokens[self._pos] if self._pos < len(self._tokens) else None
+        token = self._tokens[self._pos] if self._pos < len(self._tokens) else None
+        if token is not None and token[0] == "error":
+            raise ExpressionError(token[1])
+        return token
 
     def _take(self, value: str) -> bool:
         token = self._peek()
@@ -192,7 +200,9 @@ class _Parser:
                     raise ExpressionError(f"{value} needs '(' at position {where + len(value)}")
                 argument = self._sum()
                 if not self._take(")"):
-                    raise ExpressionError(f"missing ')' after the argument of {value} in {self._text!r}")
+                    raise ExpressionError(
+                        f"missing ')' after the argument of {value} in {self._text!r}"
+                    )
                 return lambda t: function(argument(t))
             raise ExpressionError(
                 f"unknown name {value!r} at position {where} in {self._text!r}"

@@ -13,7 +13,7 @@ from pathlib import Path
 import pydrake
 
 from vs_drake.builder import build_diagram
-from vs_drake.graphviz import GraphvizUnavailable, diagram_dot, render_svg
+from vs_drake.graphviz import GraphvizError, diagram_dot, render_svg
 from vs_drake.scenario import load_scenario
 
 __all__ = ["PAPER_DIAGRAMS", "paper_diagram_text", "write_paper_diagrams", "write_text_atomically"]
@@ -59,7 +59,7 @@ def write_paper_diagrams(folder: Path, svg: bool | None = None) -> list[Path]:
         try:
             render_svg(text, folder / f"{stem}.svg")
             written.append(folder / f"{stem}.svg")
-        except GraphvizUnavailable as error:
+        except GraphvizError as error:
             if svg:
                 raise
             print(f"note: no SVG for {stem}: {error}", file=sys.stderr)

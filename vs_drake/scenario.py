@@ -12,6 +12,7 @@ n = 10, Eq. (35) low level, K = 0.4/T_h = 10 (Eq. 33), x_t = 2t.
 
 import dataclasses
 import math
+import types
 import typing
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -50,18 +51,14 @@ class ScenarioError(ValueError):
 
 @dataclass
 class Scenario:
-    """One simulation of a single-axis visual-servo loop (Sections 3–4).
-
-    The annotations use ``typing.Optional``/``typing.List`` rather than ``X | None``
-    because pydrake's YAML loader reads these forms (and not Optional[List]).
-    """
+    """One simulation of a single-axis visual-servo loop (Sections 3–4)."""
 
     name: str = ""  # free text shown in figure titles and summaries
     scheme: str = "proposed"  # proposed | corke | corke_predictive | pd
     robot: str = "transfer_function"  # integrator | continuous_integrator | transfer_function
     predictor: str = "perfect"  # perfect (Assumption 1)
-    K: typing.List[float] = field(default_factory=lambda: [10.0])  # 1/s, C(z) = K; Eq. (33): 0.4/T_h
-    Kd: typing.List[float] = field(default_factory=lambda: [0.0])  # dimensionless, pd only
+    K: list[float] = field(default_factory=lambda: [10.0])  # 1/s, C(z) = K; Eq. (33): 0.4/T_h
+    Kd: list[float] = field(default_factory=lambda: [0.0])  # dimensionless, pd only
     Th: float = 0.04  # s, kinematic (camera) period T_h
     n: int = 10  # T_h / T_s, low-level rate ratio (transfer_function robot only)
     d: int = 2  # camera delay in samples of T_h
@@ -70,9 +67,9 @@ class Scenario:
     dx_ref: str = "0"  # Δx_Ref(t) in m, an expression of t in s
     t_final: float = 30.0  # s, last sample time (inclusive)
     x_r0: float = 0.0  # m, robot position at t = 0 (at rest)
-    saturation: typing.Optional[float] = None  # m/s, |ẋ_rCont| limit; null for none
-    low_level_numerator: typing.List[float] = field(default_factory=lambda: list(EQ35_NUMERATOR))
-    low_level_denominator: typing.List[float] = field(default_factory=lambda: list(EQ35_DENOMINATOR))
+    saturation: float | None = None  # m/s, |ẋ_rCont| limit; null for none
+    low_level_numerator: list[float] = field(default_factory=lambda: list(EQ35_NUMERATOR))
+    low_level_denominator: list[float] = field(default_factory=lambda: list(EQ35_DENOMINATOR))
 
     # -- derived quantities, valid after load_scenario() ------------------------------
     def periods(self) -> MultiRatePeriods:
@@ -176,21 +173,20 @@ _HINTS = typing.get_type_hints(Scenario)
 def _check_types(data: Mapping) -> dict:
     unknown = [k for k in data if k not in _FIELDS]
     if unknown:
-        raise ScenarioError(
-            f"scenario: unknown field {unknown[0]!r} (known: {', '.join(_FIELDS)})"
-        )
+        raise ScenarioError(f"scenario: unknown field {unknown[0]!r} (known: {', '.join(_FIELDS)})")
     return {key: _check_value(key, _HINTS[key], value) for key, value in data.items()}
 
 
 def _check_value(key: str, hint, value):
-    optional = typing.get_origin(hint) is typing.Union and type(None) in typing.get_args(hint)
+    is_union = typing.get_origin(hint) in (typing.Union, types.UnionType)
+    optional = is_union and type(None) in typing.get_args(hint)
     base = next(a for a in typing.get_args(hint) if a is not type(None)) if optional else hint
     if value is None:
         if optional:
             return None
         raise ScenarioError(f"{key}: must not be null")
     if base is str:
-        if isinstance(value, bool) or isinstance(value, list | dict):
+        if isinstance(value, bool | list | dict):
             raise ScenarioError(f"{key}: expected text, got {value!r}")
         return str(value)
     if base is int:
@@ -262,11 +258,17 @@ def _validate(s: Scenario) -> None:
     for key in ("low_level_numerator", "low_level_denominator"):
         finite(key, getattr(s, key))
     if s.low_level_denominator[0] == 0:
-        fail("low_level_denominator", "must have a non-zero leading coefficient",
-             s.low_level_denominator)
+        fail(
+            "low_level_denominator",
+            "must have a non-zero leading coefficient",
+            s.low_level_denominator,
+        )
     if len(np.trim_zeros(s.low_level_numerator, "f")) > len(s.low_level_denominator):
-        fail("low_level_numerator", "must not have a higher degree than the denominator",
-             s.low_level_numerator)
+        fail(
+            "low_level_numerator",
+            "must not have a higher degree than the denominator",
+            s.low_level_numerator,
+        )
     periods = s.periods()
     if periods.num_samples(s.t_final) > MAX_SAMPLES:
         fail("t_final", f"gives more than {MAX_SAMPLES} samples of T_h", s.t_final)

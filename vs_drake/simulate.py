@@ -66,7 +66,9 @@ class SimulationResult:
         return float(np.max(np.abs(self.error[window])))
 
 
-def simulate(scenario: Scenario, *, divergence_limit_m: float = DIVERGENCE_LIMIT_M) -> SimulationResult:
+def simulate(
+    scenario: Scenario, *, divergence_limit_m: float = DIVERGENCE_LIMIT_M
+) -> SimulationResult:
     """Simulates ``scenario`` from 0 to its t_final with Drake's Simulator.
 
     Every logged sample is read at t_k before the discrete updates of t_k, i.e. the
@@ -88,10 +90,16 @@ def simulate(scenario: Scenario, *, divergence_limit_m: float = DIVERGENCE_LIMIT
     robot_position = loop.GetOutputPort("robot_position")
     diverged_at: list[float] = []
 
+    succeeded = EventStatus.Succeeded()
+
     def monitor(context):
-        x_r = robot_position.Eval(loop_context)
-        if np.all(np.isfinite(x_r)) and np.all(np.abs(x_r) <= divergence_limit_m):
-            return EventStatus.Succeeded()
+        # Plain comparisons: NaN fails them, and numpy reductions would cost more than
+        # the rest of a fast step.
+        if all(
+            -divergence_limit_m <= x <= divergence_limit_m
+            for x in robot_position.Eval(loop_context)
+        ):
+            return succeeded
         diverged_at.append(context.get_time())
         return EventStatus.ReachedTermination(diagram, "diverged")
 

@@ -37,7 +37,9 @@ class StabilityVerdict:
     diverged_at: float | None  # s, when a run diverged
 
 
-def assess_stability(scenario: Scenario, nominal: SimulationResult | None = None) -> StabilityVerdict:
+def assess_stability(
+    scenario: Scenario, nominal: SimulationResult | None = None
+) -> StabilityVerdict:
     """Classifies the closed loop of ``scenario`` from its simulated free response."""
     nominal = nominal if nominal is not None else simulate(scenario)
     perturbed = simulate(scenario.replace(x_r0=scenario.x_r0 + PERTURBATION_M))

@@ -13,15 +13,26 @@ PERIOD = 0.04
 def test_structure():
     delay = CameraDelay(period_s=PERIOD, delay_steps=2, size=2)
     assert [delay.get_input_port(i).get_name() for i in range(delay.num_input_ports())] == [
-        "measurement", "robot_position", "valid"]
+        "measurement",
+        "robot_position",
+        "valid",
+    ]
     assert [delay.get_output_port(i).get_name() for i in range(delay.num_output_ports())] == [
-        "delayed_measurement", "delayed_robot_position", "delayed_valid"]
+        "delayed_measurement",
+        "delayed_robot_position",
+        "delayed_valid",
+    ]
     assert delay.GetInputPort("measurement").size() == 2
     assert delay.GetOutputPort("delayed_valid").size() == 1
     context = delay.CreateDefaultContext()
     assert context.num_discrete_state_groups() == 2  # history, started
     assert context.get_discrete_state(0).size() == 2 * (2 * 2 + 1)
-    assert CameraDelay(period_s=PERIOD, delay_steps=0).CreateDefaultContext().num_discrete_state_groups() == 0
+    assert (
+        CameraDelay(period_s=PERIOD, delay_steps=0)
+        .CreateDefaultContext()
+        .num_discrete_state_groups()
+        == 0
+    )
     # Before the first sample the output is the current input (at rest before t = 0).
     assert delay.HasDirectFeedthrough(0, 0)
 
@@ -73,7 +84,9 @@ def test_simulated_output_is_the_sample_taken_d_periods_earlier(d):
     log = measurement_log.FindLog(context)
     np.testing.assert_allclose(log.sample_times(), k * PERIOD, atol=1e-12)
     np.testing.assert_allclose(log.data()[0], 2.0 * (1 + sample_k * PERIOD), atol=1e-12)
-    np.testing.assert_allclose(robot_log.FindLog(context).data()[0], 10 * sample_k * PERIOD, atol=1e-12)
+    np.testing.assert_allclose(
+        robot_log.FindLog(context).data()[0], 10 * sample_k * PERIOD, atol=1e-12
+    )
 
 
 @pytest.mark.parametrize(

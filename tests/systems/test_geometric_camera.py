@@ -12,7 +12,9 @@ def test_structure():
     assert camera.GetOutputPort("valid").size() == 1
     assert camera.CreateDefaultContext().num_discrete_state_groups() == 0
     measurement = camera.GetOutputPort("measurement").get_index()
-    assert camera.HasDirectFeedthrough(camera.GetInputPort("target_position").get_index(), measurement)
+    assert camera.HasDirectFeedthrough(
+        camera.GetInputPort("target_position").get_index(), measurement
+    )
 
 
 def test_measurement_is_target_minus_robot():

@@ -128,8 +128,9 @@ def test_derivative_memory_updates_once_per_period():
     log = LogVectorOutput(controller.get_output_port(), builder, T)
     simulator = Simulator(builder.Build())
     simulator.AdvanceTo(5 * T)
-    np.testing.assert_allclose(log.FindLog(simulator.get_context()).data()[0],
-                               [0.0, 3.0, 3.0, 3.0, 3.0, 3.0], rtol=1e-12)
+    np.testing.assert_allclose(
+        log.FindLog(simulator.get_context()).data()[0], [0.0, 3.0, 3.0, 3.0, 3.0, 3.0], rtol=1e-12
+    )
 
 
 @pytest.mark.parametrize(

@@ -41,7 +41,8 @@ def test_one_step_is_position_and_backward_difference():
     context.SetDiscreteState(0, [1.0])
     context.SetDiscreteState(1, [1.0])
     assert predictor.GetOutputPort("predicted_target_velocity").Eval(context)[0] == pytest.approx(
-        (1.3 - 1.0) / PERIOD, rel=1e-14)
+        (1.3 - 1.0) / PERIOD, rel=1e-14
+    )
     assert predictor.GetOutputPort("prediction_variance").Eval(context)[0] == 0.0
 
 

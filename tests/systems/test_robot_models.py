@@ -23,10 +23,13 @@ def _robots(x0=0.0):
     return {
         "integrator": make_integrator_robot(kinematic_period_s=T, initial_position=x0),
         "continuous_integrator": make_continuous_integrator_robot(
-            kinematic_period_s=T, initial_position=x0),
+            kinematic_period_s=T, initial_position=x0
+        ),
         "transfer_function": make_transfer_function_robot(
-            kinematic_period_s=periods.kinematic_s, low_level_period_s=periods.low_level_s,
-            initial_position=x0),
+            kinematic_period_s=periods.kinematic_s,
+            low_level_period_s=periods.low_level_s,
+            initial_position=x0,
+        ),
     }
 
 
@@ -38,7 +41,9 @@ def test_structure(kind):
     assert robot.GetOutputPort("position").size() == 1
     assert robot.GetOutputPort("held_command").size() == 1
     assert {robot.GetSubsystemByName(n).get_name() for n in ("command_hold", "low_level")} == {
-        "command_hold", "low_level"}
+        "command_hold",
+        "low_level",
+    }
     # No feedthrough from the command: the hold breaks the kinematic loop.
     assert not robot.HasDirectFeedthrough(0, robot.GetOutputPort("position").get_index())
 
@@ -92,15 +97,20 @@ def test_transfer_function_robot_matches_its_arx_recursion_at_every_fast_instant
     periods = commensurate_periods(T, 4)
     Ts = periods.low_level_s
     robot = make_transfer_function_robot(
-        kinematic_period_s=periods.kinematic_s, low_level_period_s=Ts, initial_position=0.2)
+        kinematic_period_s=periods.kinematic_s, low_level_period_s=Ts, initial_position=0.2
+    )
     x = _simulate_ramp_command(robot, Ts, 400)
     # y(j) = 2.3758 y(j−1) − 1.9823 y(j−2) + 0.6065 y(j−3) + T_s (0.125 u(j−2) + 0.1057 u(j−3)),
     # the denominator (z − 1)(z² − 1.3758 z + 0.6065) expanded by hand; u(j) = t_k held.
     u = lambda j: (j // 4) * periods.kinematic_s if j >= 0 else 0.0  # noqa: E731
     y = {-3: 0.2, -2: 0.2, -1: 0.2}
     for j in range(401):
-        y[j] = (2.3758 * y[j - 1] - 1.9823 * y[j - 2] + 0.6065 * y[j - 3]
-                + Ts * (0.125 * u(j - 2) + 0.1057 * u(j - 3)))
+        y[j] = (
+            2.3758 * y[j - 1]
+            - 1.9823 * y[j - 2]
+            + 0.6065 * y[j - 3]
+            + Ts * (0.125 * u(j - 2) + 0.1057 * u(j - 3))
+        )
     np.testing.assert_allclose(x, [y[j] for j in range(401)], rtol=0, atol=1e-12)
     assert x[-1] > 0.2 + 0.5  # it moved
 
@@ -109,7 +119,8 @@ def test_unit_static_gain_velocity_settles_to_the_command():
     """Eq. (35) is a unit-gain velocity response: a held 1 m/s moves the robot at 1 m/s."""
     periods = commensurate_periods(T, 10)
     robot = make_transfer_function_robot(
-        kinematic_period_s=periods.kinematic_s, low_level_period_s=periods.low_level_s)
+        kinematic_period_s=periods.kinematic_s, low_level_period_s=periods.low_level_s
+    )
     builder = DiagramBuilder()
     command = builder.AddSystem(ExpressionSource(expressions=["1"]))
     builder.AddSystem(robot)
@@ -127,20 +138,36 @@ def test_unit_static_gain_velocity_settles_to_the_command():
     "make,kwargs,message",
     [
         (make_integrator_robot, dict(kinematic_period_s=0.0), "kinematic_period_s must be > 0"),
-        (make_integrator_robot, dict(kinematic_period_s=T, initial_position=float("nan")),
-         "initial_position must be finite"),
-        (make_continuous_integrator_robot, dict(kinematic_period_s=T, size=0),
-         "size must be an integer >= 1"),
-        (make_transfer_function_robot, dict(kinematic_period_s=T, low_level_period_s=0.03),
-         "must be an exact multiple"),
-        (make_transfer_function_robot, dict(kinematic_period_s=T, low_level_period_s=T / 7),
-         "must be an exact multiple"),
-        (make_transfer_function_robot,
-         dict(kinematic_period_s=T, low_level_period_s=T, numerator=[1, 2, 3, 4]),
-         "must be proper"),
-        (make_transfer_function_robot,
-         dict(kinematic_period_s=T, low_level_period_s=T, denominator=[0.0]),
-         "denominator must have a non-zero coefficient"),
+        (
+            make_integrator_robot,
+            dict(kinematic_period_s=T, initial_position=float("nan")),
+            "initial_position must be finite",
+        ),
+        (
+            make_continuous_integrator_robot,
+            dict(kinematic_period_s=T, size=0),
+            "size must be an integer >= 1",
+        ),
+        (
+            make_transfer_function_robot,
+            dict(kinematic_period_s=T, low_level_period_s=0.03),
+            "must be an exact multiple",
+        ),
+        (
+            make_transfer_function_robot,
+            dict(kinematic_period_s=T, low_level_period_s=T / 7),
+            "must be an exact multiple",
+        ),
+        (
+            make_transfer_function_robot,
+            dict(kinematic_period_s=T, low_level_period_s=T, numerator=[1, 2, 3, 4]),
+            "must be proper",
+        ),
+        (
+            make_transfer_function_robot,
+            dict(kinematic_period_s=T, low_level_period_s=T, denominator=[0.0]),
+            "denominator must have a non-zero coefficient",
+        ),
     ],
 )
 def test_bad_arguments(make, kwargs, message):

@@ -27,8 +27,12 @@ PANELS = (
         "d",
         "fig6d",
         {
-            "proposed": Claim("stable, non-zero error on a sinusoid (Prop. 2)", ("stable",), "nonzero"),
-            "corke": Claim("stable, non-zero error on a sinusoid (Prop. 3)", ("stable",), "nonzero"),
+            "proposed": Claim(
+                "stable, non-zero error on a sinusoid (Prop. 2)", ("stable",), "nonzero"
+            ),
+            "corke": Claim(
+                "stable, non-zero error on a sinusoid (Prop. 3)", ("stable",), "nonzero"
+            ),
         },
     ),
 )

@@ -163,9 +163,7 @@ def _clip_to_target(axis, result: SimulationResult) -> None:
 def _error_limits(runs) -> tuple[float, float]:
     """A range that shows the errors of the bounded runs and clips the growing ones."""
     finite = [
-        float(abs(r.error).max())
-        for r, verdict in runs
-        if verdict != "unstable" and r.error.size
+        float(abs(r.error).max()) for r, verdict in runs if verdict != "unstable" and r.error.size
     ]
     bound = max(finite) if finite else 1.0
     bound = bound if math.isfinite(bound) and bound > 0 else 1.0

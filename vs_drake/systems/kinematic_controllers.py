@@ -3,14 +3,11 @@
 All four share one output, ``velocity_command`` = ẋ_rCont(k), optionally saturated,
 and differ in the law and in the signals they read:
 
-=================== =========================================================== ==========
-scheme              law at t_k (C(z) = K)                                        paper
-=================== =========================================================== ==========
-``proposed``        Der(z)·x̂_rRef(k) + K·(x̂_rRef(k) − x_r(k)), x̂_rRef = x̂_t − Δx_Ref  Fig. 2, Eqs. 12–13
-``corke``           Der(z)·x_t(k−d) + K·(Δx(k−d) − Δx_Ref(k))                      Fig. 1, Eqs. 19–20
-``corke_predictive`` ẋ̂_t(k) + K·(Δx(k−d) − Δx_Ref(k))                              Eq. 31
-``pd``              K·e(k) + K_d·Der(z)·e(k), e = x̂_rRef − x_r                       Ref. [13], Eq. 23
-=================== =========================================================== ==========
+- ``proposed`` (Fig. 2, Eqs. 12–13):
+  Der(z)·x̂_rRef(k) + K·(x̂_rRef(k) − x_r(k)), with x̂_rRef = x̂_t − Δx_Ref;
+- ``corke`` (Fig. 1, Eqs. 19–20): Der(z)·x_t(k−d) + K·(Δx(k−d) − Δx_Ref(k));
+- ``corke_predictive`` (Eq. 31): ẋ̂_t(k) + K·(Δx(k−d) − Δx_Ref(k));
+- ``pd`` (Ref. [13], Eq. 23): K·e(k) + K_d·Der(z)·e(k), with e = x̂_rRef − x_r;
 
 with Der(z) = (z − 1)/(T_h z) and x_t(k−d) = Δx(k−d) + x_r(k−d) rebuilt from the
 delayed measurement (Corke's E(z) = 1 estimator with no prediction).

@@ -86,8 +86,9 @@ def position_realization(period_s: float, numerator: Sequence[float], denominato
     num = np.trim_zeros(np.asarray(numerator, dtype=float), "f")
     den = np.trim_zeros(np.asarray(denominator, dtype=float), "f")
     if not (np.all(np.isfinite(num)) and np.all(np.isfinite(den))):
-        raise ValueError(f"numerator and denominator must be finite, got {list(numerator)},"
-                         f" {list(denominator)}")
+        raise ValueError(
+            f"numerator and denominator must be finite, got {list(numerator)}, {list(denominator)}"
+        )
     if den.size == 0:
         raise ValueError(f"denominator must have a non-zero coefficient, got {list(denominator)}")
     if num.size == 0:
