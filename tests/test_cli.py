@@ -61,7 +61,7 @@ def test_simulate_reports_divergence_and_keeps_the_rows(tmp_path):
         (["simulate", "--set", "scheme=nope"], "scheme: must be one of"),
         (["simulate", "--set", "d=-1"], "d: must be an integer in [0, 10000], got -1"),
         (["simulate", "--set", "d=0.5"], "d: expected an integer, got 0.5"),
-        (["simulate", "--set", "n=0"], "n: must be an integer >= 1, got 0"),
+        (["simulate", "--set", "n=0"], "n: must be an integer in [1, 10000], got 0"),
         (["simulate", "--set", "Th=0"], "Th: must be > 0"),
         (["simulate", "--set", "K=nan"], "K: must be finite"),
         (["simulate", "--set", "colour=red"], "--set: unknown field 'colour'"),

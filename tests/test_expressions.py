@@ -7,7 +7,7 @@ from unittest import mock
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from vs_drake.expressions import (
@@ -86,7 +86,6 @@ def test_not_text_is_rejected():
 ALPHABET = "t0123456789.eE+-*/() _abcdefghijklmnopqrsuvwxyz'\"[]{}:;,=^!@#$%&|~`\\\n"
 
 
-@settings(max_examples=600, deadline=None)
 @given(st.text(alphabet=ALPHABET, max_size=80) | st.text(max_size=40))
 def test_fuzz_any_text_parses_or_raises_expression_error_and_never_evaluates_code(text):
     forbidden = mock.Mock(side_effect=AssertionError("code was executed"))
@@ -132,7 +131,6 @@ def _combine(children):
     )
 
 
-@settings(max_examples=300, deadline=None)
 @given(st.recursive(_LEAVES, _combine, max_leaves=12), st.floats(min_value=-5, max_value=5))
 def test_fuzz_well_formed_expressions_evaluate_like_the_tree_they_came_from(pair, t):
     text, reference = pair

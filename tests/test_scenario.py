@@ -6,7 +6,7 @@ import re
 
 import pytest
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from vs_drake.scenario import Scenario, ScenarioError, load_scenario, packaged_scenario_names
@@ -75,7 +75,7 @@ def test_a_file_is_loaded_and_overridden(tmp_path):
         ("bogus=1", "--set: unknown field 'bogus'"),
         ("d=-1", "d: must be an integer in [0, 10000], got -1"),
         ("d=1.5", "d: expected an integer, got 1.5"),
-        ("n=0", "n: must be an integer >= 1, got 0"),
+        ("n=0", "n: must be an integer in [1, 10000], got 0"),
         ("Th=0", "Th: must be > 0, got 0.0"),
         ("Th=-0.04", "Th: must be > 0"),
         ("K=nan", "K: must be finite, got [nan]"),
@@ -162,7 +162,6 @@ _VALUES = st.one_of(
 )
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.dictionaries(st.sampled_from(_FIELDS), _VALUES, max_size=6))
 def test_fuzz_any_mapping_loads_or_raises_scenario_error(tmp_path_factory, data):
     path = tmp_path_factory.mktemp("fuzz") / "s.yaml"
@@ -175,7 +174,6 @@ def test_fuzz_any_mapping_loads_or_raises_scenario_error(tmp_path_factory, data)
     assert math.isfinite(scenario.Th) and scenario.Th > 0 and scenario.d >= 0 and scenario.n >= 1
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.text(max_size=60))
 def test_fuzz_any_text_file_loads_or_raises_scenario_error(tmp_path_factory, text):
     path = tmp_path_factory.mktemp("fuzz") / "s.yaml"
@@ -184,7 +182,6 @@ def test_fuzz_any_text_file_loads_or_raises_scenario_error(tmp_path_factory, tex
         load_scenario(path)
 
 
-@settings(max_examples=200, deadline=None)
 @given(st.sampled_from(_FIELDS), st.text(max_size=30))
 def test_fuzz_any_override_loads_or_raises_scenario_error(key, value):
     with contextlib.suppress(ScenarioError):

@@ -79,9 +79,11 @@ def test_num_samples_counts_both_ends():
         (-0.04, 1, "Th must be > 0"),
         (float("nan"), 1, "Th must be a finite number"),
         (float("inf"), 1, "Th must be a finite number"),
-        (0.04, 0, "n must be an integer >= 1"),
-        (0.04, 2.0, "n must be an integer >= 1"),
-        (0.04, True, "n must be an integer >= 1"),
+        (0.04, 0, "n must be an integer in \\[1, "),
+        (0.04, 2.0, "n must be an integer in \\[1, "),
+        (0.04, True, "n must be an integer in \\[1, "),
+        (0.04, 1 << 21, "n must be an integer in \\[1, "),
+        (5e-324, 10, "has no exact T_s"),
     ],
 )
 def test_bad_periods_are_rejected(period, ratio, message):

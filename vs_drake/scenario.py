@@ -41,8 +41,10 @@ __all__ = [
 SCHEMES = tuple(CONTROLLERS)
 ROBOTS = ("integrator", "continuous_integrator", "transfer_function")
 PREDICTORS = ("perfect",)
-MAX_SAMPLES = 10_000_000
-MAX_DELAY_STEPS = 10_000
+MAX_SAMPLES = 10_000_000  # kinematic samples in a run
+MAX_FAST_STEPS = 100_000_000  # low-level steps in a run
+MAX_RATIO = 10_000  # n
+MAX_DELAY_STEPS = 10_000  # d
 
 
 class ScenarioError(ValueError):
@@ -236,8 +238,8 @@ def _validate(s: Scenario) -> None:
         finite(key, getattr(s, key))
     if s.Th <= 0:
         fail("Th", "must be > 0", s.Th)
-    if s.n < 1:
-        fail("n", "must be an integer >= 1", s.n)
+    if not 1 <= s.n <= MAX_RATIO:
+        fail("n", f"must be an integer in [1, {MAX_RATIO}]", s.n)
     if not 0 <= s.d <= MAX_DELAY_STEPS:
         fail("d", f"must be an integer in [0, {MAX_DELAY_STEPS}]", s.d)
     if s.kv == 0:
@@ -269,9 +271,14 @@ def _validate(s: Scenario) -> None:
             "must not have a higher degree than the denominator",
             s.low_level_numerator,
         )
-    periods = s.periods()
-    if periods.num_samples(s.t_final) > MAX_SAMPLES:
+    try:
+        periods = s.periods()
+    except ValueError as error:
+        raise ScenarioError(f"Th: {error}") from None
+    if s.t_final / periods.kinematic_s > MAX_SAMPLES:
         fail("t_final", f"gives more than {MAX_SAMPLES} samples of T_h", s.t_final)
+    if periods.num_samples(s.t_final) * periods.ratio > MAX_FAST_STEPS:
+        fail("t_final", f"gives more than {MAX_FAST_STEPS} low-level steps", s.t_final)
     times = np.arange(periods.num_samples(s.t_final)) * periods.kinematic_s
     for key in ("target", "dx_ref"):
         text = getattr(s, key)

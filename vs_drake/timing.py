@@ -21,9 +21,10 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 
-__all__ = ["MultiRatePeriods", "commensurate_periods"]
+__all__ = ["MultiRatePeriods", "commensurate_periods", "MAX_RATIO"]
 
 _MANTISSA_BITS = 53
+MAX_RATIO = 1 << 20  # n beyond this leaves too few mantissa bits for T_s
 
 
 @dataclass(frozen=True)
@@ -54,11 +55,11 @@ def commensurate_periods(kinematic_period_s: float, ratio: int) -> MultiRatePeri
         raise ValueError(f"Th must be a finite number, got {kinematic_period_s!r}")
     if kinematic_period_s <= 0:
         raise ValueError(f"Th must be > 0, got {kinematic_period_s!r}")
-    if isinstance(ratio, bool) or not isinstance(ratio, int) or ratio < 1:
-        raise ValueError(f"n must be an integer >= 1, got {ratio!r}")
+    if isinstance(ratio, bool) or not isinstance(ratio, int) or not 1 <= ratio <= MAX_RATIO:
+        raise ValueError(f"n must be an integer in [1, {MAX_RATIO}], got {ratio!r}")
 
     exact_fast = Fraction(kinematic_period_s) / ratio
-    if Fraction(float(exact_fast)) == exact_fast:
+    if float(exact_fast) > 0 and Fraction(float(exact_fast)) == exact_fast:
         return MultiRatePeriods(float(kinematic_period_s), float(exact_fast), ratio)
 
     # Round T_s to (53 - b) significant bits, b = bits needed for n, so n·T_s is exact.
@@ -67,5 +68,6 @@ def commensurate_periods(kinematic_period_s: float, ratio: int) -> MultiRatePeri
     scale = _MANTISSA_BITS - spare_bits
     fast = math.ldexp(round(math.ldexp(mantissa, scale)), exponent - scale)
     slow = ratio * fast
-    assert Fraction(slow) == ratio * Fraction(fast), "n·T_s must be exact"
+    if not (math.isfinite(slow) and fast > 0 and Fraction(slow) == ratio * Fraction(fast)):
+        raise ValueError(f"Th = {kinematic_period_s!r} with n = {ratio} has no exact T_s = T_h/n")
     return MultiRatePeriods(slow, fast, ratio)
