@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -50,6 +51,7 @@ LINE_STYLES = {
     "pd": dict(color="tab:green", linewidth=1.2, linestyle="-.", label="PD, no feedforward [13]"),
 }
 TARGET_STYLE = dict(color="black", linewidth=0.8, linestyle="-", label="target")
+REFERENCE_STYLE = dict(color="grey", linewidth=0.8, linestyle=":", label="x_rRef = x_t − Δx_Ref")
 
 
 @dataclass(frozen=True)
@@ -126,10 +128,12 @@ def _plot(figure: str, runs, path: Path, *, title: str) -> None:
         top, bottom = axes[0][column], axes[1][column]
         first = next(iter(panel_runs.values()))[0]
         top.plot(first.t, first.x_t, **TARGET_STYLE)
+        if first.dx_ref.any():
+            top.plot(first.t, first.x_t - first.dx_ref, **REFERENCE_STYLE)
         for scheme, (result, _) in panel_runs.items():
             top.plot(result.t, result.x_r, **LINE_STYLES[scheme])
             bottom.plot(result.t, result.error, **LINE_STYLES[scheme])
-        _clip_to_target(top, first)
+        top.set_ylim(*_position_limits(first))
         bottom.set_ylim(*_error_limits(panel_runs.values()))
         notes = [
             f"{s}: {verdict}" + (f", diverged at t={r.diverged_at:.2f} s" if r.diverged else "")
@@ -154,10 +158,12 @@ def _plot(figure: str, runs, path: Path, *, title: str) -> None:
     temporary.replace(path)
 
 
-def _clip_to_target(axis, result: SimulationResult) -> None:
-    low, high = float(result.x_t.min()), float(result.x_t.max())
+def _position_limits(result: SimulationResult) -> tuple[float, float]:
+    """The target and the robot reference with a margin; growing runs are clipped."""
+    signals = np.concatenate([result.x_t, result.x_t - result.dx_ref])
+    low, high = float(signals.min()), float(signals.max())
     span = max(high - low, 1.0)
-    axis.set_ylim(low - 0.6 * span, high + 0.6 * span)
+    return low - 0.6 * span, high + 0.6 * span
 
 
 def _error_limits(runs) -> tuple[float, float]:

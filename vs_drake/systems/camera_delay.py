@@ -7,7 +7,7 @@ import math
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from vs_drake.systems._validation import check_period, check_size
+from vs_drake.validation import check_period, check_size
 
 __all__ = ["CameraDelay"]
 

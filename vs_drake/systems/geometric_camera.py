@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from vs_drake.systems._validation import check_size
+from vs_drake.validation import check_size
 
 __all__ = ["GeometricCamera"]
 

@@ -23,8 +23,8 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from vs_drake.systems._discrete_derivative import DiscreteDerivative
-from vs_drake.systems._validation import (
+from vs_drake.systems.discrete_derivative import DiscreteDerivative
+from vs_drake.validation import (
     check_axis_vector,
     check_optional_positive,
     check_period,
@@ -44,8 +44,8 @@ __all__ = [
 class KinematicController(LeafSystem):
     """Base class: a law u(k) = f(inputs, Der(z)·s(k)) at period T_h, saturated at ±limit.
 
-    Subclasses call :meth:`_declare_inputs` and implement :meth:`_command`; those
-    with a Der(z) term also implement :meth:`_differentiated_signal`.
+    Subclasses name their inputs in ``input_names`` and implement :meth:`_command`;
+    those with a Der(z) term also implement :meth:`_differentiated_signal`.
 
     Args:
         period_s: T_h (s).
@@ -54,6 +54,7 @@ class KinematicController(LeafSystem):
         size: number of axes m.
     """
 
+    input_names: tuple[str, ...] = ()  # the signals the law reads, one port each
     uses_derivative = True
 
     def __init__(self, *, period_s: float, gain, saturation_mps=None, size: int = 1):
@@ -62,7 +63,9 @@ class KinematicController(LeafSystem):
         self._size = check_size(size)
         self._gain = check_axis_vector("gain", gain, size, minimum=0.0)
         self._saturation = check_optional_positive("saturation_mps", saturation_mps)
-        self._inputs = {}
+        self._inputs = {
+            name: self.DeclareVectorInputPort(name, self._size) for name in self.input_names
+        }
         if self.uses_derivative:
             self._derivative = DiscreteDerivative(self, period_s=self._period_s, size=size)
             self.DeclarePeriodicDiscreteUpdateEvent(self._period_s, 0.0, self._update)
@@ -81,10 +84,6 @@ class KinematicController(LeafSystem):
     @property
     def saturation_mps(self) -> float | None:
         return self._saturation
-
-    def _declare_inputs(self, *names: str) -> None:
-        for name in names:
-            self._inputs[name] = self.DeclareVectorInputPort(name, self._size)
 
     def _read(self, context, name: str) -> np.ndarray:
         return self._inputs[name].Eval(context)
@@ -127,9 +126,7 @@ class ProposedController(KinematicController):
         - velocity_command
     """
 
-    def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        self._declare_inputs("predicted_target_position", "dx_ref", "robot_position")
+    input_names = ("predicted_target_position", "dx_ref", "robot_position")
 
     def _differentiated_signal(self, context):
         return self._read(context, "predicted_target_position") - self._read(context, "dx_ref")
@@ -158,9 +155,7 @@ class CorkeController(KinematicController):
         - velocity_command
     """
 
-    def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        self._declare_inputs("delayed_measurement", "delayed_target_position", "dx_ref")
+    input_names = ("delayed_measurement", "delayed_target_position", "dx_ref")
 
     def _differentiated_signal(self, context):
         return self._read(context, "delayed_target_position")
@@ -188,11 +183,8 @@ class CorkePredictiveController(KinematicController):
         - velocity_command
     """
 
+    input_names = ("delayed_measurement", "predicted_target_velocity", "dx_ref")
     uses_derivative = False
-
-    def __init__(self, **kwargs):
-        super().__init__(**kwargs)
-        self._declare_inputs("delayed_measurement", "predicted_target_velocity", "dx_ref")
 
     def _command(self, context, derivative):
         error = self._read(context, "delayed_measurement") - self._read(context, "dx_ref")
@@ -222,12 +214,13 @@ class PDController(KinematicController):
         (other arguments as :class:`KinematicController`)
     """
 
+    input_names = ("predicted_target_position", "dx_ref", "robot_position")
+
     def __init__(self, *, derivative_gain=0.0, **kwargs):
         super().__init__(**kwargs)
         self._derivative_gain = check_axis_vector(
             "derivative_gain", derivative_gain, self._size, minimum=0.0
         )
-        self._declare_inputs("predicted_target_position", "dx_ref", "robot_position")
 
     def _differentiated_signal(self, context):
         robot_reference = self._read(context, "predicted_target_position") - self._read(

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from vs_drake.systems._discrete_derivative import DiscreteDerivative
+from vs_drake.systems.discrete_derivative import DiscreteDerivative
 from vs_drake.systems.predictor_interface import TargetPredictor
 
 __all__ = ["PerfectPredictor"]

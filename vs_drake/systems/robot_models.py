@@ -34,7 +34,7 @@ import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import AffineSystem, Integrator, ZeroOrderHold
 
-from vs_drake.systems._validation import check_axis_vector, check_period, check_size
+from vs_drake.validation import check_axis_vector, check_period, check_size
 
 __all__ = [
     "RobotModel",
