@@ -37,12 +37,28 @@ def test_simulate_writes_one_row_per_sample(tmp_path):
         rows = list(csv.reader(stream))
     assert tuple(rows[0]) == CSV_COLUMNS
     data = np.array(rows[1:], dtype=float)
-    assert data.shape == (751, 6)  # 0 … 30 s inclusive at T_h = 0.04 s
+    assert tuple(rows[0]) == ("t", "x_t", "x_r", "dx", "dx_ref", "u", "xt_hat", "xt_hat_error")
+    assert data.shape == (751, 8)  # 0 … 30 s inclusive at T_h = 0.04 s
     reference = simulate(load_scenario("fig6c", ["scheme=corke"]))
     np.testing.assert_array_equal(data[:, 0], reference.t)
     np.testing.assert_array_equal(data[:, 2], reference.x_r)  # repr() round-trips floats
     np.testing.assert_array_equal(data[:, 3], data[:, 1] - data[:, 2])
     np.testing.assert_array_equal(data[:, 5], reference.u)
+    np.testing.assert_array_equal(data[:, 6], reference.predicted_target)
+    np.testing.assert_array_equal(data[:, 7], data[:, 6] - data[:, 1])
+
+
+def test_simulate_csv_has_the_prediction_error_of_a_real_predictor(tmp_path):
+    out = tmp_path / "run.csv"
+    overrides = ["predictor=alpha_beta", "t_final=2", "target=2*sin(pi/2*t)"]
+    args = [item for override in overrides for item in ("--set", override)]
+    completed = run_cli("simulate", "fig6c", *args, "--csv", str(out))
+    assert completed.returncode == 0, completed.stderr
+    data = np.array(list(csv.reader(out.open()))[1:], dtype=float)
+    truth = 2 * np.sin(np.pi / 2 * data[:, 0])
+    np.testing.assert_allclose(data[:, 1], truth, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(data[:, 7], data[:, 6] - data[:, 1])
+    assert np.max(np.abs(data[:, 7])) > 1e-3  # an α-β filter is not an oracle
 
 
 def test_simulate_reports_divergence_and_keeps_the_rows(tmp_path):

@@ -21,12 +21,12 @@ from __future__ import annotations
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder
 
+from vs_drake.predictors import make_predictor
 from vs_drake.scenario import Scenario
 from vs_drake.systems.camera_delay import CameraDelay
 from vs_drake.systems.expression_source import ExpressionSource
 from vs_drake.systems.geometric_camera import GeometricCamera
 from vs_drake.systems.kinematic_controllers import CONTROLLERS, PDController
-from vs_drake.systems.perfect_predictor import PerfectPredictor
 from vs_drake.systems.robot_models import (
     RobotModel,
     make_continuous_integrator_robot,
@@ -75,12 +75,20 @@ def build_diagram(scenario: Scenario) -> Diagram:
     target = builder.AddNamedSystem("target", ExpressionSource(expressions=[scenario.target]))
     dx_ref = builder.AddNamedSystem("dx_ref", ExpressionSource(expressions=[scenario.dx_ref]))
     robot = builder.AddNamedSystem("robot", build_robot(scenario))
-    camera = builder.AddNamedSystem("camera", GeometricCamera())
+    camera = builder.AddNamedSystem(
+        "camera",
+        GeometricCamera(noise_std_m=scenario.camera_noise_std, seed=scenario.seed, period_s=period),
+    )
     delay = builder.AddNamedSystem(
         "camera_delay", CameraDelay(period_s=period, delay_steps=scenario.d, gain=scenario.kv)
     )
     reconstruction = builder.AddNamedSystem("target_reconstruction", Adder(2, 1))
-    predictor = builder.AddNamedSystem("predictor", PerfectPredictor(period_s=period))
+    predictor = builder.AddNamedSystem(
+        "predictor",
+        make_predictor(
+            scenario.predictor, scenario.predictor_options, period_s=period, delay_steps=scenario.d
+        ),
+    )
 
     controller_type = CONTROLLERS[scenario.scheme]
     options = dict(period_s=period, gain=scenario.gains(), saturation_mps=scenario.saturation)
@@ -102,7 +110,8 @@ def build_diagram(scenario: Scenario) -> Diagram:
     builder.Connect(
         delay.GetOutputPort("delayed_valid"), predictor.GetInputPort("measurement_valid")
     )
-    builder.Connect(x_t, predictor.GetInputPort("true_target_position"))
+    if predictor.HasInputPort("true_target_position"):  # the perfect oracle only
+        builder.Connect(x_t, predictor.GetInputPort("true_target_position"))
 
     signals = {
         "predicted_target_position": predictor.GetOutputPort("predicted_target_position"),

@@ -44,7 +44,8 @@ def _parser() -> argparse.ArgumentParser:
         "simulate",
         help="simulate one scenario and write its samples as CSV",
         description="Simulate a scenario (a YAML file, a packaged name such as fig6c, or the"
-        " defaults) and write one CSV row per T_h sample: t,x_t,x_r,dx,dx_ref,u.",
+        " defaults) and write one CSV row per T_h sample:"
+        " t,x_t,x_r,dx,dx_ref,u,xt_hat,xt_hat_error.",
     )
     simulate.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
     _add_set_option(simulate)

@@ -24,6 +24,8 @@ import yaml
 from pydrake.common.yaml import yaml_load_typed
 
 from vs_drake.expressions import Expression, ExpressionError, parse_expression
+from vs_drake.predictors import PREDICTORS as PREDICTOR_KINDS
+from vs_drake.predictors import PredictorOptions, make_predictor
 from vs_drake.systems.kinematic_controllers import CONTROLLERS
 from vs_drake.systems.robot_models import EQ35_DENOMINATOR, EQ35_NUMERATOR
 from vs_drake.timing import MultiRatePeriods, commensurate_periods
@@ -40,11 +42,12 @@ __all__ = [
 
 SCHEMES = tuple(CONTROLLERS)
 ROBOTS = ("integrator", "continuous_integrator", "transfer_function")
-PREDICTORS = ("perfect",)
+PREDICTORS = tuple(PREDICTOR_KINDS)
 MAX_SAMPLES = 10_000_000  # kinematic samples in a run
 MAX_FAST_STEPS = 100_000_000  # low-level steps in a run
 MAX_RATIO = 10_000  # n
 MAX_DELAY_STEPS = 10_000  # d
+MAX_SEED = 2**64 - 1
 
 
 class ScenarioError(ValueError):
@@ -58,7 +61,12 @@ class Scenario:
     name: str = ""  # free text shown in figure titles and summaries
     scheme: str = "proposed"  # proposed | corke | corke_predictive | pd
     robot: str = "transfer_function"  # integrator | continuous_integrator | transfer_function
-    predictor: str = "perfect"  # perfect (Assumption 1)
+    predictor: str = (
+        "perfect"  # perfect (Assumption 1) | extrapolation | alpha_beta | ... (vs_drake.predictors)
+    )
+    predictor_options: PredictorOptions = field(
+        default_factory=PredictorOptions
+    )  # see PredictorOptions
     K: list[float] = field(default_factory=lambda: [10.0])  # 1/s, C(z) = K; Eq. (33): 0.4/T_h
     Kd: list[float] = field(default_factory=lambda: [0.0])  # dimensionless, pd only
     Th: float = 0.04  # s, kinematic (camera) period T_h
@@ -70,6 +78,8 @@ class Scenario:
     t_final: float = 30.0  # s, last sample time (inclusive)
     x_r0: float = 0.0  # m, robot position at t = 0 (at rest)
     saturation: float | None = None  # m/s, |ẋ_rCont| limit; null for none
+    camera_noise_std: float = 0.0  # m, std of the Gaussian noise on the measured Δx (0: exact)
+    seed: int = 0  # integer in [0, 2**64 - 1]: the noise is a function of (seed, sample k)
     low_level_numerator: list[float] = field(default_factory=lambda: list(EQ35_NUMERATOR))
     low_level_denominator: list[float] = field(default_factory=lambda: list(EQ35_DENOMINATOR))
 
@@ -110,13 +120,23 @@ def load_scenario(source: str | Path | None = None, overrides: Iterable[str] = (
     """Loads a scenario file (or a packaged scenario name, or the defaults for None).
 
     ``overrides`` are ``key=value`` strings applied on top; the value is parsed as
-    YAML (``K=15``, ``saturation=null``, ``K=[3, 4]``, ``target=2*sin(pi/2*t)``).
+    YAML (``K=15``, ``saturation=null``, ``K=[3, 4]``, ``target=2*sin(pi/2*t)``); a
+    dotted key sets one field of a nested group (``predictor_options.alpha=0.5``).
     Raises :class:`ScenarioError` for anything wrong.
     """
     data = _read_source(source) if source is not None else {}
     for item in overrides:
         key, value = _parse_override(item)
-        data[key] = value
+        group, dot, option = key.partition(".")
+        if not dot:
+            data[key] = value
+            continue
+        options = data.get(group)
+        if options is None:
+            options = {}
+        elif not isinstance(options, dict):
+            raise ScenarioError(f"{group}: expected a mapping of options, got {options!r}")
+        data[group] = {**options, option: value}
     return scenario_from_mapping(data)
 
 
@@ -158,7 +178,12 @@ def _parse_override(item: str) -> tuple[str, object]:
         raise ScenarioError(f"--set: expected key=value, got {item!r}")
     key, text = item.split("=", 1)
     key = key.strip()
-    if key not in _FIELDS:
+    group, dot, option = key.partition(".")
+    if dot and group in _GROUPS:
+        known = [f.name for f in dataclasses.fields(_GROUPS[group])]
+        if option not in known:
+            raise ScenarioError(f"--set: unknown field {key!r} (known: {', '.join(known)})")
+    elif key not in _FIELDS:
         raise ScenarioError(f"--set: unknown field {key!r} (known: {', '.join(_FIELDS)})")
     try:
         value = yaml.safe_load(text) if text.strip() else ""
@@ -170,16 +195,25 @@ def _parse_override(item: str) -> tuple[str, object]:
 # -- field checks ----------------------------------------------------------------------
 _FIELDS = {f.name: f for f in dataclasses.fields(Scenario)}
 _HINTS = typing.get_type_hints(Scenario)
+_GROUPS = {name: hint for name, hint in _HINTS.items() if dataclasses.is_dataclass(hint)}
 
 
-def _check_types(data: Mapping) -> dict:
-    unknown = [k for k in data if k not in _FIELDS]
+def _check_types(data: Mapping, schema=Scenario, prefix: str = "") -> dict:
+    hints = typing.get_type_hints(schema)
+    unknown = [k for k in data if k not in hints]
     if unknown:
-        raise ScenarioError(f"scenario: unknown field {unknown[0]!r} (known: {', '.join(_FIELDS)})")
-    return {key: _check_value(key, _HINTS[key], value) for key, value in data.items()}
+        where = prefix.rstrip(".") or "scenario"
+        raise ScenarioError(
+            f"{where}: unknown field {prefix}{unknown[0]!r} (known: {', '.join(hints)})"
+        )
+    return {key: _check_value(f"{prefix}{key}", hints[key], value) for key, value in data.items()}
 
 
 def _check_value(key: str, hint, value):
+    if dataclasses.is_dataclass(hint):
+        if not isinstance(value, Mapping):
+            raise ScenarioError(f"{key}: expected a mapping of options, got {value!r}")
+        return _check_types(value, hint, prefix=f"{key}.")
     is_union = typing.get_origin(hint) in (typing.Union, types.UnionType)
     optional = is_union and type(None) in typing.get_args(hint)
     base = next(a for a in typing.get_args(hint) if a is not type(None)) if optional else hint
@@ -192,6 +226,8 @@ def _check_value(key: str, hint, value):
             raise ScenarioError(f"{key}: expected text, got {value!r}")
         return str(value)
     if base is int:
+        if isinstance(value, int) and not isinstance(value, bool):
+            return value  # exact, e.g. a 64-bit seed
         number = _as_number(key, value)
         if not math.isfinite(number) or number != int(number):
             raise ScenarioError(f"{key}: expected an integer, got {value!r}")
@@ -234,6 +270,11 @@ def _validate(s: Scenario) -> None:
         fail("robot", f"must be one of {' | '.join(ROBOTS)}", s.robot)
     if s.predictor not in PREDICTORS:
         fail("predictor", f"must be one of {' | '.join(PREDICTORS)}", s.predictor)
+    finite("camera_noise_std", s.camera_noise_std)
+    if s.camera_noise_std < 0:
+        fail("camera_noise_std", "must be >= 0", s.camera_noise_std)
+    if not 0 <= s.seed <= MAX_SEED:
+        fail("seed", "must be an integer in [0, 2**64 - 1]", s.seed)
     for key in ("Th", "kv", "t_final", "x_r0"):
         finite(key, getattr(s, key))
     if s.Th <= 0:
@@ -275,6 +316,7 @@ def _validate(s: Scenario) -> None:
         periods = s.periods()
     except ValueError as error:
         raise ScenarioError(f"Th: {error}") from None
+    _validate_predictor(s, periods.kinematic_s)
     if s.t_final / periods.kinematic_s > MAX_SAMPLES:
         fail("t_final", f"gives more than {MAX_SAMPLES} samples of T_h", s.t_final)
     if periods.num_samples(s.t_final) * periods.ratio > MAX_FAST_STEPS:
@@ -290,3 +332,14 @@ def _validate(s: Scenario) -> None:
         bad = ~np.isfinite(values)
         if bad.any():
             fail(key, f"is not finite at t={times[bad][0]:g} s", text)
+
+
+def _validate_predictor(s: Scenario, period_s: float) -> None:
+    """Builds the predictor once, so a bad option fails here naming its field."""
+    try:
+        make_predictor(s.predictor, s.predictor_options, period_s=period_s, delay_steps=s.d)
+    except ValueError as error:
+        option, _, rest = str(error).partition(" ")
+        if option in _GROUPS["predictor_options"].__dataclass_fields__:
+            raise ScenarioError(f"predictor_options.{option}: {rest}") from None
+        raise ScenarioError(f"predictor_options: {error}") from None

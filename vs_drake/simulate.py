@@ -21,7 +21,7 @@ from vs_drake.scenario import Scenario
 __all__ = ["SimulationResult", "simulate", "write_csv", "CSV_COLUMNS", "DIVERGENCE_LIMIT_M"]
 
 DIVERGENCE_LIMIT_M = 1e6  # |x_r| beyond this (or non-finite) ends a run as diverged
-CSV_COLUMNS = ("t", "x_t", "x_r", "dx", "dx_ref", "u")
+CSV_COLUMNS = ("t", "x_t", "x_r", "dx", "dx_ref", "u", "xt_hat", "xt_hat_error")
 
 
 @dataclass
@@ -43,6 +43,11 @@ class SimulationResult:
     def dx(self) -> np.ndarray:
         """Δx(k) = x_t(k) − x_r(k), m."""
         return self.x_t - self.x_r
+
+    @property
+    def prediction_error(self) -> np.ndarray:
+        """x̂_t(k) − x_t(k), m: the predictor's error (0 for the perfect predictor)."""
+        return self.predicted_target - self.x_t
 
     @property
     def error(self) -> np.ndarray:
@@ -132,8 +137,17 @@ def simulate(
 
 
 def write_csv(result: SimulationResult, path: str | Path) -> None:
-    """Writes ``t,x_t,x_r,dx,dx_ref,u``, one row per T_h sample, atomically."""
-    columns = (result.t, result.x_t, result.x_r, result.dx, result.dx_ref, result.u)
+    """Writes ``t,x_t,x_r,dx,dx_ref,u,xt_hat,xt_hat_error``, one row per T_h sample, atomically."""
+    columns = (
+        result.t,
+        result.x_t,
+        result.x_r,
+        result.dx,
+        result.dx_ref,
+        result.u,
+        result.predicted_target,
+        result.prediction_error,
+    )
     write_rows_atomically(path, CSV_COLUMNS, zip(*columns, strict=True))
 
 

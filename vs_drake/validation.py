@@ -6,15 +6,34 @@ import math
 
 import numpy as np
 
-__all__ = ["check_period", "check_size", "check_axis_vector", "check_optional_positive"]
+__all__ = [
+    "check_period",
+    "check_positive",
+    "check_count",
+    "check_size",
+    "check_axis_vector",
+    "check_optional_positive",
+]
 
 
 def check_period(name: str, value) -> float:
+    return check_positive(name, value)
+
+
+def check_positive(name: str, value) -> float:
+    """A finite number > 0 (a period, a standard deviation, a scale)."""
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise ValueError(f"{name} must be a finite number, got {value!r}")
     if value <= 0:
         raise ValueError(f"{name} must be > 0, got {value!r}")
     return float(value)
+
+
+def check_count(name: str, value, *, minimum: int = 0) -> int:
+    """An integer >= ``minimum`` (a number of samples)."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    return int(value)
 
 
 def check_size(value) -> int:
