@@ -2,7 +2,11 @@
 
 Written from the paper's equations and PAPER-NOTES' conventions only: no vs_drake
 system is used. Single axis, at rest before t = 0, the command u(k) computed at t_k
-from Δx(k−d), x_r(k) and the perfect predictor, held over [t_k, t_{k+1}).
+from Δx(k−d), x_r(k) and the predictor, held over [t_k, t_{k+1}).
+
+The predictor is the perfect one unless ``predictor`` is given: an object whose
+``step(z)`` takes z(k) = x_t(k−d) = Δx(k−d) + x_r(k−d) once per step k and returns
+(x̂_t(k), ẋ̂_t(k)) — the oracles of tests/test_predictor_loops.py.
 """
 
 from __future__ import annotations
@@ -30,6 +34,7 @@ def reference_loop(
     saturation: float | None = None,
     numerator=EQ35_NUM,
     denominator=EQ35_DEN,
+    predictor=None,
 ):
     """Returns (t, x_t, x_r, u) at t_k = k·T_h, k = 0 … t_final/T_h."""
     steps = int(np.floor(t_final / Th * (1 + 1e-12)))
@@ -46,19 +51,24 @@ def reference_loop(
         _FastRobot(Th / n, numerator, denominator, x_r0) if robot == "transfer_function" else None
     )
     position = x_r0
+    x_t_hat = np.zeros(steps + 1)  # x̂_t(k), the predictor's (or x_t for the perfect one)
     for k in range(steps + 1):
         x_r[k] = position
         dx = x_t - x_r  # valid up to index k
         dx_delayed = kv * at(dx, k - d)
         x_t_delayed = dx_delayed + at(x_r, k - d)
         x_t_delayed_previous = kv * at(dx, k - 1 - d) + at(x_r, k - 1 - d)
-        r, r_previous = x_t[k] - ref[k], at(x_t, k - 1) - at(ref, k - 1)
+        if predictor is None:
+            x_t_hat[k], velocity_hat = x_t[k], (x_t[k] - at(x_t, k - 1)) / Th
+        else:
+            x_t_hat[k], velocity_hat = predictor.step(x_t_delayed)
+        r, r_previous = x_t_hat[k] - ref[k], at(x_t_hat, k - 1) - at(ref, k - 1)
         if scheme == "proposed":  # Eqs. 12-13
             command = (r - r_previous) / Th + K * (r - x_r[k])
         elif scheme == "corke":  # Eqs. 19-20, E(z) = 1 on x_t(k-d)
             command = (x_t_delayed - x_t_delayed_previous) / Th + K * (dx_delayed - ref[k])
-        elif scheme == "corke_predictive":  # Eq. 31, perfect predictor
-            command = (x_t[k] - at(x_t, k - 1)) / Th + K * (dx_delayed - ref[k])
+        elif scheme == "corke_predictive":  # Eq. 31
+            command = velocity_hat + K * (dx_delayed - ref[k])
         elif scheme == "pd":  # Eq. 23
             e, e_previous = r - x_r[k], r_previous - at(x_r, k - 1)
             command = K * e + Kd * (e - e_previous) / Th

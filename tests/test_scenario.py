@@ -96,12 +96,73 @@ def test_a_file_is_loaded_and_overridden(tmp_path):
         ("low_level_numerator=[1, 2, 3, 4]", "low_level_numerator: must not have a higher degree"),
         ("low_level_denominator=[0, 1]", "low_level_denominator: must have a non-zero leading"),
         ("K=[]", "K: expected at least one number"),
+        ("predictor=oracle", "predictor: must be one of perfect | extrapolation | alpha_beta"),
+        ("predictor_options.nope=1", "--set: unknown field 'predictor_options.nope' (known: "),
+        ("predictor_options=3", "predictor_options: expected a mapping of options, got 3"),
+        (
+            "predictor_options.alpha=0.5",
+            "predictor_options.alpha: is not read by predictor 'perfect'"
+            " (only by alpha_beta, alpha_beta_gamma), got 0.5",
+        ),
+        (
+            "predictor_options.measurement_std_m=0",
+            "predictor_options.measurement_std_m: must be > 0",
+        ),
+        ("predictor_options.max_coast_steps=1.5", "predictor_options.max_coast_steps: expected an"),
+        ("predictor_options.fuzzy_width=x", "predictor_options.fuzzy_width: expected a number"),
+        ("camera_noise_std=-0.01", "camera_noise_std: must be >= 0, got -0.01"),
+        ("camera_noise_std=nan", "camera_noise_std: must be finite"),
+        ("seed=-1", "seed: must be an integer in [0, 2**64 - 1], got -1"),
+        ("seed=0.5", "seed: expected an integer, got 0.5"),
+        ("seed=18446744073709551616", "seed: must be an integer in [0, 2**64 - 1]"),
     ],
 )
 def test_bad_values_give_one_line_errors_naming_the_field(override, message):
     with pytest.raises(ScenarioError, match=re.escape(message)) as error:
         load_scenario(None, [override])
     assert "\n" not in str(error.value)
+
+
+@pytest.mark.parametrize(
+    "predictor,option,message",
+    [
+        ("extrapolation", "window_samples=1", "window_samples: must be an integer >= 2, got 1"),
+        ("alpha_beta", "alpha=2.5;beta=0.1", "alpha: must be in (0, 2)"),
+        ("alpha_beta", "alpha=0.5", "beta: must be given with alpha (all gains or none)"),
+        ("alpha_beta", "gamma=0.1", "gamma: is not read by predictor 'alpha_beta'"),
+        ("alpha_beta_gamma", "tracking_index=0", "tracking_index: must be > 0"),
+        ("kalman_cv", "acceleration_std_mps2=-1", "acceleration_std_mps2: must be > 0"),
+        ("kalman_jerk", "jerk_correlation_time_s=0", "jerk_correlation_time_s: must be > 0"),
+        ("fuzzy", "fuzzy_visibility_memory=1", "fuzzy_visibility_memory: must be in [0, 1)"),
+        ("fuzzy", "tracking_index=1", "tracking_index: is not read by predictor 'fuzzy'"),
+    ],
+)
+def test_bad_predictor_options_name_the_field(predictor, option, message):
+    overrides = [f"predictor={predictor}"] + [f"predictor_options.{o}" for o in option.split(";")]
+    with pytest.raises(ScenarioError, match=re.escape(f"predictor_options.{message}")) as error:
+        load_scenario(None, overrides)
+    assert "\n" not in str(error.value)
+
+
+def test_predictor_options_from_a_file_and_dotted_overrides(tmp_path):
+    path = tmp_path / "p.yaml"
+    path.write_text(
+        "predictor: alpha_beta\npredictor_options:\n  alpha: 0.4\n  beta: 0.1\n"
+        "  measurement_std_m: 0.002\ncamera_noise_std: 0.001\nseed: 7\n"
+    )
+    s = load_scenario(path, ["predictor_options.beta=0.2", "seed=18446744073709551615"])
+    options = s.predictor_options
+    assert (options.alpha, options.beta, options.measurement_std_m) == (0.4, 0.2, 0.002)
+    assert options.window_samples == 2  # untouched options keep their defaults
+    assert (s.camera_noise_std, s.seed) == (0.001, 2**64 - 1)
+    assert s.replace(K=[3.0]).predictor_options == options
+    whole = load_scenario(path, ["predictor_options={alpha: 0.3, beta: 0.05}"])
+    assert whole.predictor_options.measurement_std_m == 0.001  # a mapping replaces the group
+
+
+def test_defaults_keep_the_perfect_predictor_and_no_noise():
+    s = load_scenario()
+    assert (s.predictor, s.camera_noise_std, s.seed) == ("perfect", 0.0, 0)
 
 
 def test_missing_file(tmp_path):
@@ -149,6 +210,11 @@ _FIELDS = [
     "low_level_numerator",
     "name",
     "predictor",
+    "predictor_options",
+    "predictor_options.alpha",
+    "predictor_options.window_samples",
+    "camera_noise_std",
+    "seed",
     "unknown",
 ]
 _VALUES = st.one_of(

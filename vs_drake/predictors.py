@@ -10,7 +10,7 @@ predicts d = the scenario's camera delay samples ahead.
 
 # No `from __future__ import annotations`: pydrake's yaml_load_typed reads the
 # dataclass field types, which must be types, not strings.
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 from vs_drake.systems.alpha_beta_predictors import AlphaBetaGammaPredictor, AlphaBetaPredictor
 from vs_drake.systems.extrapolation_predictor import (
@@ -45,7 +45,14 @@ from vs_drake.systems.state_space_predictor import (
     DEFAULT_INITIAL_VELOCITY_STD_MPS,
 )
 
-__all__ = ["PredictorOptions", "PredictorKind", "PREDICTORS", "make_predictor", "GAIN_OPTIONS"]
+__all__ = [
+    "PredictorOptions",
+    "PredictorKind",
+    "PREDICTORS",
+    "make_predictor",
+    "check_predictor_options",
+    "GAIN_OPTIONS",
+]
 
 
 @dataclass
@@ -149,3 +156,19 @@ def make_predictor(
     if kind.predicts_ahead:
         arguments["delay_steps"] = delay_steps
     return kind.system_type(period_s=period_s, size=size, **arguments)
+
+
+def check_predictor_options(
+    name: str, options: PredictorOptions, *, period_s: float, delay_steps: int
+) -> None:
+    """Raises ValueError (naming the option) if ``options`` are bad for any predictor.
+
+    The chosen predictor is built as :func:`make_predictor` would; every other one is
+    built too, without the gain options and with d = 0, so that a bad value is caught
+    whichever predictor a sweep later picks (a few ms).
+    """
+    make_predictor(name, options, period_s=period_s, delay_steps=delay_steps)
+    without_gains = replace(options, **{option: None for option in GAIN_OPTIONS})
+    for other in PREDICTORS:
+        if other != name:
+            make_predictor(other, without_gains, period_s=period_s, delay_steps=0)

@@ -25,7 +25,7 @@ from pydrake.common.yaml import yaml_load_typed
 
 from vs_drake.expressions import Expression, ExpressionError, parse_expression
 from vs_drake.predictors import PREDICTORS as PREDICTOR_KINDS
-from vs_drake.predictors import PredictorOptions, make_predictor
+from vs_drake.predictors import PredictorOptions, check_predictor_options
 from vs_drake.systems.kinematic_controllers import CONTROLLERS
 from vs_drake.systems.robot_models import EQ35_DENOMINATOR, EQ35_NUMERATOR
 from vs_drake.timing import MultiRatePeriods, commensurate_periods
@@ -335,9 +335,11 @@ def _validate(s: Scenario) -> None:
 
 
 def _validate_predictor(s: Scenario, period_s: float) -> None:
-    """Builds the predictor once, so a bad option fails here naming its field."""
+    """Builds the predictors once, so a bad option fails here naming its field."""
     try:
-        make_predictor(s.predictor, s.predictor_options, period_s=period_s, delay_steps=s.d)
+        check_predictor_options(
+            s.predictor, s.predictor_options, period_s=period_s, delay_steps=s.d
+        )
     except ValueError as error:
         option, _, rest = str(error).partition(" ")
         if option in _GROUPS["predictor_options"].__dataclass_fields__:

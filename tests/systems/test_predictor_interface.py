@@ -1,11 +1,15 @@
 """Every predictor implements the TargetPredictor ports (the interface of E(z))."""
 
 import pytest
+from predictor_stepping import RECURSIVE_PREDICTORS
 
 from vs_drake.systems.perfect_predictor import PerfectPredictor
 from vs_drake.systems.predictor_interface import TargetPredictor
 
-PREDICTORS = [lambda size: PerfectPredictor(period_s=0.04, size=size)]
+PREDICTORS = [lambda size: PerfectPredictor(period_s=0.04, size=size)] + [
+    lambda size, cls=cls: cls(period_s=0.04, delay_steps=2, size=size)
+    for cls in RECURSIVE_PREDICTORS.values()
+]
 INPUTS = {"delayed_target_position": "size", "measurement_valid": 1}
 OUTPUTS = ("predicted_target_position", "predicted_target_velocity", "prediction_variance")
 

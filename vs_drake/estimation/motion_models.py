@@ -120,9 +120,10 @@ def propagation(model: MotionModel, steps: int) -> tuple[np.ndarray, np.ndarray]
         raise ValueError(f"steps must be an integer >= 0, got {steps!r}")
     n = model.order
     power, noise = np.eye(n), np.zeros((n, n))
-    for _ in range(steps):
-        noise = model.transition @ noise @ model.transition.T + model.process_noise
-        power = model.transition @ power
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is reported below
+        for _ in range(steps):
+            noise = model.transition @ noise @ model.transition.T + model.process_noise
+            power = model.transition @ power
     if not math.isfinite(float(np.max(np.abs(power)))):
         raise ValueError(f"steps gives a non-finite F^d, got {steps!r}")
     return power, noise

@@ -20,7 +20,6 @@ from vs_drake.systems.kalman_predictors import (
     DEFAULT_ACCELERATION_INCREMENT_STD_MPS2,
     DEFAULT_ACCELERATION_STD_MPS2,
 )
-from vs_drake.systems.recursive_predictor import DEFAULT_MEASUREMENT_STD_M
 from vs_drake.systems.state_space_predictor import StateSpacePredictor
 
 __all__ = [
@@ -58,49 +57,35 @@ class AlphaBetaPredictor(StateSpacePredictor):
     The variance output is the Joseph-form covariance of the fixed-gain filter under the
     CV model (σ_a, σ_z), grown by coasting like the Kalman filter's.
 
-    .. pydrake_system::
-
-        name: AlphaBetaPredictor
-        input_ports:
-        - delayed_target_position
-        - measurement_valid
-        output_ports:
-        - predicted_target_position
-        - predicted_target_velocity
-        - prediction_variance
+    Ports: the :class:`~vs_drake.systems.predictor_interface.TargetPredictor` interface.
 
     Args:
         alpha, beta: the gains, both or neither.
         tracking_index: λ > 0, instead of alpha and beta.
         acceleration_std_mps2: σ_a (m/s²) of the CV model (variance, default λ).
-        (other arguments as :class:`~vs_drake.systems.state_space_predictor.StateSpacePredictor`,
-        without ``components``)
+        (the common arguments of StateSpacePredictor)
     """
 
-    def __init__(
-        self,
+    @staticmethod
+    def _components(
         *,
         period_s: float,
+        measurement_std_m: float,
         alpha: float | None = None,
         beta: float | None = None,
         tracking_index: float | None = None,
         acceleration_std_mps2: float = DEFAULT_ACCELERATION_STD_MPS2,
-        measurement_std_m: float = DEFAULT_MEASUREMENT_STD_M,
-        **options,
     ):
-        component = alpha_beta_component(
-            period_s,
-            acceleration_std_mps2,
-            measurement_std_m,
-            gains={"alpha": alpha, "beta": beta},
-            index=tracking_index,
-        )
-        super().__init__(
-            components=[component],
-            period_s=period_s,
-            measurement_std_m=measurement_std_m,
-            **options,
-        )
+        gains = {"alpha": alpha, "beta": beta}
+        return [
+            alpha_beta_component(
+                period_s,
+                acceleration_std_mps2,
+                measurement_std_m,
+                gains=gains,
+                index=tracking_index,
+            )
+        ]
 
 
 class AlphaBetaGammaPredictor(StateSpacePredictor):
@@ -117,50 +102,36 @@ class AlphaBetaGammaPredictor(StateSpacePredictor):
     with the same noise. The variance output is the Joseph-form covariance under the
     CA model (σ_Δa, σ_z).
 
-    .. pydrake_system::
-
-        name: AlphaBetaGammaPredictor
-        input_ports:
-        - delayed_target_position
-        - measurement_valid
-        output_ports:
-        - predicted_target_position
-        - predicted_target_velocity
-        - prediction_variance
+    Ports: the TargetPredictor interface.
 
     Args:
         alpha, beta, gamma: the gains, all three or none.
         tracking_index: λ > 0, instead of the gains.
         acceleration_increment_std_mps2: σ_Δa (m/s² per period) of the CA model.
-        (other arguments as :class:`~vs_drake.systems.state_space_predictor.StateSpacePredictor`,
-        without ``components``)
+        (the common arguments of StateSpacePredictor)
     """
 
-    def __init__(
-        self,
+    @staticmethod
+    def _components(
         *,
         period_s: float,
+        measurement_std_m: float,
         alpha: float | None = None,
         beta: float | None = None,
         gamma: float | None = None,
         tracking_index: float | None = None,
         acceleration_increment_std_mps2: float = DEFAULT_ACCELERATION_INCREMENT_STD_MPS2,
-        measurement_std_m: float = DEFAULT_MEASUREMENT_STD_M,
-        **options,
     ):
-        component = alpha_beta_gamma_component(
-            period_s,
-            acceleration_increment_std_mps2,
-            measurement_std_m,
-            gains={"alpha": alpha, "beta": beta, "gamma": gamma},
-            index=tracking_index,
-        )
-        super().__init__(
-            components=[component],
-            period_s=period_s,
-            measurement_std_m=measurement_std_m,
-            **options,
-        )
+        gains = {"alpha": alpha, "beta": beta, "gamma": gamma}
+        return [
+            alpha_beta_gamma_component(
+                period_s,
+                acceleration_increment_std_mps2,
+                measurement_std_m,
+                gains=gains,
+                index=tracking_index,
+            )
+        ]
 
 
 def alpha_beta_component(

@@ -28,16 +28,7 @@ class ExtrapolationPredictor(RecursivePredictor):
     variance grows with (d − τ̄)². Gaps inside the window are fitted at the true
     sample times, so a ramp stays exact across a gap.
 
-    .. pydrake_system::
-
-        name: ExtrapolationPredictor
-        input_ports:
-        - delayed_target_position
-        - measurement_valid
-        output_ports:
-        - predicted_target_position
-        - predicted_target_velocity
-        - prediction_variance
+    Ports: the :class:`~vs_drake.systems.predictor_interface.TargetPredictor` interface.
 
     Args:
         window_samples: m >= 2.

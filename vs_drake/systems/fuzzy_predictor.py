@@ -20,7 +20,6 @@ from vs_drake.systems.kalman_predictors import (
     kalman_cv_component,
     kalman_jerk_component,
 )
-from vs_drake.systems.recursive_predictor import DEFAULT_MEASUREMENT_STD_M
 from vs_drake.systems.state_space_predictor import StateSpacePredictor
 
 __all__ = [
@@ -66,16 +65,7 @@ class FuzzyPredictor(StateSpacePredictor):
     Not reconstructed: the adaptation of the jerk model's parameters "by KFs" and the
     off-line optimisation of the fuzzy sets (FKF-NOTES §0, §3).
 
-    .. pydrake_system::
-
-        name: FuzzyPredictor
-        input_ports:
-        - delayed_target_position
-        - measurement_valid
-        output_ports:
-        - predicted_target_position
-        - predicted_target_velocity
-        - prediction_variance
+    Ports: the :class:`~vs_drake.systems.predictor_interface.TargetPredictor` interface.
 
     Args:
         acceleration_std_mps2: σ_a of the CV model (Kalman CV and α-β).
@@ -84,40 +74,19 @@ class FuzzyPredictor(StateSpacePredictor):
         fuzzy_acceleration_scale_mps2, fuzzy_jerk_scale_mps3, fuzzy_width: the
             :class:`~vs_drake.estimation.fuzzy_mixing.FuzzyMixer`'s a_ref, j_ref, w.
         fuzzy_visibility_memory: λ_v in [0, 1).
-        (other arguments as :class:`~vs_drake.systems.state_space_predictor.StateSpacePredictor`,
-        without ``components``)
+        (the common arguments of StateSpacePredictor)
     """
 
     def __init__(
         self,
         *,
-        period_s: float,
-        acceleration_std_mps2: float = DEFAULT_ACCELERATION_STD_MPS2,
-        acceleration_increment_std_mps2: float = DEFAULT_ACCELERATION_INCREMENT_STD_MPS2,
-        jerk_std_mps3: float = DEFAULT_JERK_STD_MPS3,
-        jerk_correlation_time_s: float = DEFAULT_JERK_CORRELATION_TIME_S,
-        measurement_std_m: float = DEFAULT_MEASUREMENT_STD_M,
         fuzzy_acceleration_scale_mps2: float = DEFAULT_FUZZY_ACCELERATION_SCALE_MPS2,
         fuzzy_jerk_scale_mps3: float = DEFAULT_FUZZY_JERK_SCALE_MPS3,
         fuzzy_width: float = DEFAULT_FUZZY_WIDTH,
         fuzzy_visibility_memory: float = DEFAULT_FUZZY_VISIBILITY_MEMORY,
         **options,
     ):
-        components = [
-            kalman_cv_component(period_s, acceleration_std_mps2),
-            kalman_ca_component(period_s, acceleration_increment_std_mps2),
-            kalman_jerk_component(period_s, jerk_std_mps3, jerk_correlation_time_s),
-            alpha_beta_component(period_s, acceleration_std_mps2, measurement_std_m),
-            alpha_beta_gamma_component(
-                period_s, acceleration_increment_std_mps2, measurement_std_m
-            ),
-        ]
-        super().__init__(
-            components=components,
-            period_s=period_s,
-            measurement_std_m=measurement_std_m,
-            **options,
-        )
+        super().__init__(**options)
         self._mixer = FuzzyMixer(
             acceleration_scale_mps2=fuzzy_acceleration_scale_mps2,
             jerk_scale_mps3=fuzzy_jerk_scale_mps3,
@@ -129,6 +98,26 @@ class FuzzyPredictor(StateSpacePredictor):
         self._visibility_memory = float(memory)
         (self._invisibility,) = self._declare_memory(1)
         self._jerk_filter = COMPONENTS.index("kalman_jerk")
+
+    @staticmethod
+    def _components(
+        *,
+        period_s: float,
+        measurement_std_m: float,
+        acceleration_std_mps2: float = DEFAULT_ACCELERATION_STD_MPS2,
+        acceleration_increment_std_mps2: float = DEFAULT_ACCELERATION_INCREMENT_STD_MPS2,
+        jerk_std_mps3: float = DEFAULT_JERK_STD_MPS3,
+        jerk_correlation_time_s: float = DEFAULT_JERK_CORRELATION_TIME_S,
+    ):
+        return [  # in the order of COMPONENTS
+            kalman_cv_component(period_s, acceleration_std_mps2),
+            kalman_ca_component(period_s, acceleration_increment_std_mps2),
+            kalman_jerk_component(period_s, jerk_std_mps3, jerk_correlation_time_s),
+            alpha_beta_component(period_s, acceleration_std_mps2, measurement_std_m),
+            alpha_beta_gamma_component(
+                period_s, acceleration_increment_std_mps2, measurement_std_m
+            ),
+        ]
 
     @property
     def mixer(self) -> FuzzyMixer:

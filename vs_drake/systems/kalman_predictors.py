@@ -14,6 +14,9 @@ __all__ = [
     "KalmanCVPredictor",
     "KalmanCAPredictor",
     "KalmanJerkPredictor",
+    "kalman_cv_component",
+    "kalman_ca_component",
+    "kalman_jerk_component",
     "DEFAULT_ACCELERATION_STD_MPS2",
     "DEFAULT_ACCELERATION_INCREMENT_STD_MPS2",
     "DEFAULT_JERK_STD_MPS3",
@@ -36,39 +39,24 @@ class KalmanCVPredictor(StateSpacePredictor):
 
     x = [p, v], F = [[1, T], [0, 1]], Q = σ_a² Γ Γᵀ with Γ = [T²/2, T]
     (:func:`~vs_drake.estimation.motion_models.constant_velocity_model`); the recursion
-    and timing are :class:`~vs_drake.systems.state_space_predictor.StateSpacePredictor`'s.
-    Exact on a ramp once the start transient has decayed; its steady state is the α-β
-    filter of tracking index σ_a T²/σ_z.
-
-    .. pydrake_system::
-
-        name: KalmanCVPredictor
-        input_ports:
-        - delayed_target_position
-        - measurement_valid
-        output_ports:
-        - predicted_target_position
-        - predicted_target_velocity
-        - prediction_variance
+    and timing are :class:`~vs_drake.systems.state_space_predictor.StateSpacePredictor`'s,
+    the ports the :class:`~vs_drake.systems.predictor_interface.TargetPredictor`
+    interface. Exact on a ramp once the start transient has decayed; its steady state
+    is the α-β filter of tracking index σ_a T²/σ_z.
 
     Args:
         acceleration_std_mps2: σ_a (m/s²) > 0.
-        (other arguments as :class:`~vs_drake.systems.state_space_predictor.StateSpacePredictor`,
-        without ``components``)
+        (the common arguments of StateSpacePredictor)
     """
 
-    def __init__(
-        self,
+    @staticmethod
+    def _components(
         *,
         period_s: float,
+        measurement_std_m: float,
         acceleration_std_mps2: float = DEFAULT_ACCELERATION_STD_MPS2,
-        **options,
     ):
-        super().__init__(
-            components=[kalman_cv_component(period_s, acceleration_std_mps2)],
-            period_s=period_s,
-            **options,
-        )
+        return [kalman_cv_component(period_s, acceleration_std_mps2)]
 
 
 class KalmanCAPredictor(StateSpacePredictor):
@@ -77,37 +65,21 @@ class KalmanCAPredictor(StateSpacePredictor):
     x = [p, v, a], F = [[1, T, T²/2], [0, 1, T], [0, 0, 1]], Q = σ_Δa² Γ Γᵀ with
     Γ = [T²/2, T, 1] (:func:`~vs_drake.estimation.motion_models.constant_acceleration_model`).
     Exact on a parabola once the start transient has decayed; its steady state is the
-    α-β-γ filter of tracking index σ_Δa T²/σ_z.
-
-    .. pydrake_system::
-
-        name: KalmanCAPredictor
-        input_ports:
-        - delayed_target_position
-        - measurement_valid
-        output_ports:
-        - predicted_target_position
-        - predicted_target_velocity
-        - prediction_variance
+    α-β-γ filter of tracking index σ_Δa T²/σ_z. Ports: the TargetPredictor interface.
 
     Args:
         acceleration_increment_std_mps2: σ_Δa (m/s² per period) > 0.
-        (other arguments as :class:`~vs_drake.systems.state_space_predictor.StateSpacePredictor`,
-        without ``components``)
+        (the common arguments of StateSpacePredictor)
     """
 
-    def __init__(
-        self,
+    @staticmethod
+    def _components(
         *,
         period_s: float,
+        measurement_std_m: float,
         acceleration_increment_std_mps2: float = DEFAULT_ACCELERATION_INCREMENT_STD_MPS2,
-        **options,
     ):
-        super().__init__(
-            components=[kalman_ca_component(period_s, acceleration_increment_std_mps2)],
-            period_s=period_s,
-            **options,
-        )
+        return [kalman_ca_component(period_s, acceleration_increment_std_mps2)]
 
 
 class KalmanJerkPredictor(StateSpacePredictor):
@@ -119,47 +91,34 @@ class KalmanJerkPredictor(StateSpacePredictor):
     Ref. [20] uses, and the "Jerk" filter of the fuzzy predictor. A parabola (j = 0)
     is a noise-free trajectory of the model, so it is exact there after the start
     transient; as τ_j → 0 it tends to the CA filter, as τ_j → ∞ to constant jerk.
-
-    .. pydrake_system::
-
-        name: KalmanJerkPredictor
-        input_ports:
-        - delayed_target_position
-        - measurement_valid
-        output_ports:
-        - predicted_target_position
-        - predicted_target_velocity
-        - prediction_variance
+    Ports: the TargetPredictor interface.
 
     Args:
         jerk_std_mps3: σ_j (m/s³) > 0, the jerk's stationary std.
         jerk_correlation_time_s: τ_j = 1/α (s) > 0.
-        (other arguments as :class:`~vs_drake.systems.state_space_predictor.StateSpacePredictor`,
-        without ``components``)
+        (the common arguments of StateSpacePredictor)
     """
 
-    def __init__(
-        self,
+    @staticmethod
+    def _components(
         *,
         period_s: float,
+        measurement_std_m: float,
         jerk_std_mps3: float = DEFAULT_JERK_STD_MPS3,
         jerk_correlation_time_s: float = DEFAULT_JERK_CORRELATION_TIME_S,
-        **options,
     ):
-        super().__init__(
-            components=[kalman_jerk_component(period_s, jerk_std_mps3, jerk_correlation_time_s)],
-            period_s=period_s,
-            **options,
-        )
+        return [kalman_jerk_component(period_s, jerk_std_mps3, jerk_correlation_time_s)]
 
 
 def kalman_cv_component(period_s: float, acceleration_std_mps2: float) -> FilterComponent:
+    """The time-varying Kalman filter on the CV model."""
     return FilterComponent(
         constant_velocity_model(period_s=period_s, acceleration_std_mps2=acceleration_std_mps2)
     )
 
 
 def kalman_ca_component(period_s: float, acceleration_increment_std_mps2: float) -> FilterComponent:
+    """The time-varying Kalman filter on the CA model."""
     return FilterComponent(
         constant_acceleration_model(
             period_s=period_s, acceleration_increment_std_mps2=acceleration_increment_std_mps2
@@ -170,6 +129,7 @@ def kalman_ca_component(period_s: float, acceleration_increment_std_mps2: float)
 def kalman_jerk_component(
     period_s: float, jerk_std_mps3: float, jerk_correlation_time_s: float
 ) -> FilterComponent:
+    """The time-varying Kalman filter on the Singer-jerk model."""
     return FilterComponent(
         singer_jerk_model(
             period_s=period_s,

@@ -28,8 +28,34 @@ class TargetPredictor(LeafSystem):
     so the kinematic controller sees no delay beyond the camera's d.
 
     Subclasses declare their state and update at ``period_s`` and implement
-    ``_calc_position``, ``_calc_velocity`` and ``_calc_variance``.
+    ``_calc_position``, ``_calc_velocity`` and ``_calc_variance``. A subclass whose
+    docstring has no ``.. pydrake_system::`` block (its ports are exactly these) gets
+    this block, under its own name, appended by :meth:`__init_subclass__`: one source
+    for the interface's port list.
+
+    .. pydrake_system::
+
+        name: TargetPredictor
+        input_ports:
+        - delayed_target_position
+        - measurement_valid
+        output_ports:
+        - predicted_target_position
+        - predicted_target_velocity
+        - prediction_variance
     """
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if cls.__doc__ and ".. pydrake_system::" not in cls.__doc__:
+            block = TargetPredictor.__doc__[
+                TargetPredictor.__doc__.index("    .. pydrake_system::") :
+            ]
+            cls.__doc__ = (
+                cls.__doc__.rstrip()
+                + "\n\n"
+                + block.replace("name: TargetPredictor", f"name: {cls.__name__}")
+            )
 
     def __init__(self, *, period_s: float, size: int = 1):
         super().__init__()

@@ -15,12 +15,15 @@ from vs_drake.validation import check_count, check_positive
 __all__ = [
     "RecursivePredictor",
     "PredictorStep",
+    "COMMON_OPTIONS",
     "DEFAULT_MEASUREMENT_STD_M",
     "DEFAULT_MAX_COAST_STEPS",
 ]
 
 DEFAULT_MEASUREMENT_STD_M = 1e-3  # σ_z of the measurement model: 0.4 px at 400 px/m (Sec. 6)
 DEFAULT_MAX_COAST_STEPS = 12  # longest gap bridged by the model: 0.48 s at T_h = 40 ms
+# The constructor arguments of every recursive predictor (RecursivePredictor.__init__).
+COMMON_OPTIONS = ("period_s", "delay_steps", "measurement_std_m", "max_coast_steps", "size")
 _JUST_MEASURED = np.array([1.0, 0.0])  # status [started, missed] after a valid sample
 _JUST_MEASURED.flags.writeable = False
 

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
 import numpy as np
 
 from vs_drake.estimation.filter_bank import FilterBank, FilterComponent, Prediction
-from vs_drake.systems.recursive_predictor import RecursivePredictor
+from vs_drake.systems.recursive_predictor import COMMON_OPTIONS, RecursivePredictor
 from vs_drake.validation import check_positive
 
 __all__ = [
@@ -43,31 +41,38 @@ class StateSpacePredictor(RecursivePredictor):
     where Q_d = Σ_{i<d} F^i Q F^{iT}. Coasting keeps (x̄, P̄) without the update; a
     restart sets x̂ = [z, 0, …], P = diag(σ_z², σ_v0², σ_a0², σ_j0²).
 
-    With one filter its prediction is the output; :meth:`_combine` (overridden by the
-    fuzzy predictor) turns the bank's predictions into one.
+    Subclasses name their filters in :meth:`_components`, whose keyword arguments
+    (the model parameters) are the subclass's constructor arguments besides the
+    common ones below. With one filter its prediction is the output; :meth:`_combine`
+    (overridden by the fuzzy predictor) turns the bank's predictions into one.
 
     Args:
-        components: the filters (:class:`~vs_drake.estimation.filter_bank.FilterComponent`).
         initial_velocity_std_mps: σ_v0 (m/s) at a (re)start.
         initial_acceleration_std_mps2: σ_a0 (m/s²), for models with an acceleration state.
         initial_jerk_std_mps3: σ_j0 (m/s³), for models with a jerk state.
-        (other arguments as :class:`~vs_drake.systems.recursive_predictor.RecursivePredictor`)
+        options: those of :class:`~vs_drake.systems.recursive_predictor.RecursivePredictor`
+            (:data:`~vs_drake.systems.recursive_predictor.COMMON_OPTIONS`), and the models'
+            parameters, the keyword arguments of :meth:`_components`.
     """
 
     def __init__(
         self,
         *,
-        components: Sequence[FilterComponent],
         initial_velocity_std_mps: float = DEFAULT_INITIAL_VELOCITY_STD_MPS,
         initial_acceleration_std_mps2: float = DEFAULT_INITIAL_ACCELERATION_STD_MPS2,
         initial_jerk_std_mps3: float = DEFAULT_INITIAL_JERK_STD_MPS3,
         **options,
     ):
-        super().__init__(**options)
+        # The common options go to RecursivePredictor, the rest are the models'.
+        common = {name: options.pop(name) for name in COMMON_OPTIONS if name in options}
+        super().__init__(**common)
         rate_stds = (
             check_positive("initial_velocity_std_mps", initial_velocity_std_mps),
             check_positive("initial_acceleration_std_mps2", initial_acceleration_std_mps2),
             check_positive("initial_jerk_std_mps3", initial_jerk_std_mps3),
+        )
+        components = self._components(
+            period_s=self.period_s, measurement_std_m=self.measurement_std_m, **options
         )
         self._bank = FilterBank(
             components,
@@ -82,6 +87,11 @@ class StateSpacePredictor(RecursivePredictor):
     @property
     def bank(self) -> FilterBank:
         return self._bank
+
+    @staticmethod
+    def _components(*, period_s: float, measurement_std_m: float) -> list[FilterComponent]:
+        """The bank's filters for these model parameters (keyword arguments)."""
+        raise NotImplementedError
 
     def posterior(self, memory: tuple) -> tuple[np.ndarray, np.ndarray]:
         """(x̂, P) of every filter, shapes (C, m, n) and (C, m, n, n), from the stored memory.
