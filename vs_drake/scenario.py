@@ -7,7 +7,8 @@ the value, and applies command-line overrides (``--set key=value``, the value re
 as a YAML scalar or list, never evaluated).
 
 The defaults are the paper's dynamic framework of Figs. 6–7: T_h = 40 ms, d = 2,
-n = 10, Eq. (35) low level, K = 0.4/T_h = 10 (Eq. 33), x_t = 2t.
+n = 10, Eq. (35) low level, K = 0.4/T_h = 10 (Eq. 33), x_t = 2t, the perfect
+predictor and a noise-free camera.
 """
 
 import dataclasses
@@ -61,12 +62,10 @@ class Scenario:
     name: str = ""  # free text shown in figure titles and summaries
     scheme: str = "proposed"  # proposed | corke | corke_predictive | pd
     robot: str = "transfer_function"  # integrator | continuous_integrator | transfer_function
-    predictor: str = (
-        "perfect"  # perfect (Assumption 1) | extrapolation | alpha_beta | ... (vs_drake.predictors)
-    )
-    predictor_options: PredictorOptions = field(
-        default_factory=PredictorOptions
-    )  # see PredictorOptions
+    # perfect (Assumption 1) | extrapolation | alpha_beta | alpha_beta_gamma | kalman_cv |
+    # kalman_ca | kalman_jerk | fuzzy (vs_drake.predictors), predicting d samples ahead
+    predictor: str = "perfect"
+    predictor_options: PredictorOptions = field(default_factory=PredictorOptions)  # units there
     K: list[float] = field(default_factory=lambda: [10.0])  # 1/s, C(z) = K; Eq. (33): 0.4/T_h
     Kd: list[float] = field(default_factory=lambda: [0.0])  # dimensionless, pd only
     Th: float = 0.04  # s, kinematic (camera) period T_h

@@ -1,0 +1,181 @@
+"""Speed of the predictors (issue 5): µs per update and the real-time-factor cost.
+
+For every predictor of ``vs_drake.predictors.PREDICTORS`` (d = 2, one axis) it prints
+
+- ``step``: µs per call of the step computation Drake runs once per sample (the
+  cached filter update with the newest measurement + the d-step prediction, which
+  the outputs read and the periodic update stores), called directly on a context
+  (best and median of several timing rounds);
+- ``in sim``: µs per sample the predictor adds to a Simulator run of
+  source → predictor → logger, over the same run with the perfect predictor;
+- the wall time and real-time factor of a Fig. 6c-like run (proposed scheme, 30 s,
+  n = 10, Eq. 35 low level) with that predictor, and its change against the
+  perfect predictor (target: every update < 50 µs; RTF lowered by < 10 %), and
+  against ``passthrough`` (x̂_t(k) = x_t(k−d), no state; defined here, not in the
+  library): unlike the perfect predictor, which reads only the true target, a real
+  predictor makes the loop evaluate the camera delay's outputs, and that cost is
+  the loop's, not the predictor's.
+
+The machine may be shared: medians are printed next to the best times.
+
+    python benchmarks/bench_predictors.py [--repeats 5] [--steps 2000]
+
+(from the repository root, with the package installed or PYTHONPATH=.)
+"""
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+from pydrake.common.value import Value
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import LogVectorOutput
+
+import vs_drake.builder
+from vs_drake.predictors import PREDICTORS
+from vs_drake.predictors import make_predictor as _make_predictor
+from vs_drake.scenario import load_scenario
+from vs_drake.simulate import simulate
+from vs_drake.systems.expression_source import ExpressionSource
+from vs_drake.systems.predictor_interface import TargetPredictor
+
+PERIOD = 0.04
+DELAY = 2
+
+
+class PassThroughPredictor(TargetPredictor):
+    """x̂_t(k) = x_t(k−d), ẋ̂_t = 0: reads the delayed measurement, computes nothing."""
+
+    def _calc_position(self, context, output):
+        output.SetFromVector(self._delayed_target_port.Eval(context))
+
+    def _calc_velocity(self, context, output):
+        output.SetFromVector(np.zeros(self.size))
+
+    def _calc_variance(self, context, output):
+        output.SetFromVector(np.zeros(self.size))
+
+
+def _with_passthrough(name, options, *, period_s, delay_steps):
+    if name == "passthrough":
+        return PassThroughPredictor(period_s=period_s)
+    return _make_predictor(name, options, period_s=period_s, delay_steps=delay_steps)
+
+
+def _fixed_context(name):
+    predictor = _make_predictor(name, period_s=PERIOD, delay_steps=DELAY)
+    context = predictor.CreateDefaultContext()
+    predictor.GetInputPort("delayed_target_position").FixValue(context, [0.3])
+    predictor.GetInputPort("measurement_valid").FixValue(context, [1.0])
+    if predictor.HasInputPort("true_target_position"):
+        predictor.GetInputPort("true_target_position").FixValue(context, [0.3])
+    for k in range(20):  # leave the start behind: a running filter
+        predictor.GetInputPort("delayed_target_position").FixValue(context, [0.01 * k])
+        context.SetDiscreteState(predictor.EvalUniquePeriodicDiscreteUpdate(context))
+    return predictor, context
+
+
+def step_microseconds(name, steps, repeats):
+    """Best and median µs of one step computation (None for the perfect predictor)."""
+    predictor, context = _fixed_context(name)
+    if not hasattr(predictor, "step"):
+        return None
+    value = Value[object](None)
+    rounds = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        for _ in range(steps):
+            predictor._calc_step(context, value)  # what the cache entry runs once per sample
+        rounds.append((time.perf_counter() - start) / steps * 1e6)
+    return min(rounds), statistics.median(rounds)
+
+
+def simulator_microseconds(name, samples):
+    builder = DiagramBuilder()
+    source = builder.AddSystem(ExpressionSource(expressions=["sin(2.5*t) + 0.3*t"]))
+    valid = builder.AddSystem(ExpressionSource(expressions=["1"]))
+    predictor = builder.AddSystem(_make_predictor(name, period_s=PERIOD, delay_steps=DELAY))
+    builder.Connect(source.get_output_port(), predictor.GetInputPort("delayed_target_position"))
+    builder.Connect(valid.get_output_port(), predictor.GetInputPort("measurement_valid"))
+    if predictor.HasInputPort("true_target_position"):
+        builder.Connect(source.get_output_port(), predictor.GetInputPort("true_target_position"))
+    LogVectorOutput(predictor.GetOutputPort("predicted_target_position"), builder, PERIOD)
+    simulator = Simulator(builder.Build())
+    simulator.Initialize()
+    start = time.perf_counter()
+    simulator.AdvanceTo(samples * PERIOD)
+    return (time.perf_counter() - start) / samples * 1e6
+
+
+def fig6c_walls(name, repeats):
+    scenario = load_scenario("fig6c", [f"predictor={'perfect' if name == 'passthrough' else name}"])
+    vs_drake.builder.make_predictor = (
+        _with_passthrough if name == "passthrough" else _make_predictor
+    )
+    try:
+        simulate(scenario)  # warm-up
+        return [simulate(scenario).wall_time_s for _ in range(repeats)]
+    finally:
+        vs_drake.builder.make_predictor = _make_predictor
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--steps", type=int, default=2000)
+    args = parser.parse_args()
+
+    names = list(PREDICTORS)
+    sim = {name: [] for name in names}
+    walls = {name: [] for name in ["passthrough", *names]}
+    for _ in range(args.repeats):  # interleaved, so that load changes hit every predictor
+        for name in names:
+            sim[name].append(simulator_microseconds(name, args.steps))
+        for name in walls:
+            walls[name] += fig6c_walls(name, 1)
+    base_sim = statistics.median(sim["perfect"])
+    base_wall = statistics.median(walls["perfect"])
+    passthrough_wall = statistics.median(walls["passthrough"])
+
+    print(f"predictors at T_h = {PERIOD} s, d = {DELAY}, one axis; {args.repeats} rounds")
+    print(
+        f"{'predictor':17s} {'step µs best/median':>20s} {'in sim µs':>10s}"
+        f" {'fig6c wall ms':>14s} {'RTF':>6s} {'vs perfect':>10s} {'vs passthrough':>14s}"
+    )
+    wall = passthrough_wall
+    print(
+        f"{'passthrough':17s} {'-':>20s} {'-':>10s} {wall * 1e3:14.1f} {30 / wall:6.0f}"
+        f" {(base_wall / wall - 1) * 100:+9.1f}% {0:+13.1f}%"
+    )
+    for name in names:
+        timing = step_microseconds(name, args.steps, args.repeats)
+        step = "-" if timing is None else f"{timing[0]:7.1f} / {timing[1]:7.1f}"
+        added = statistics.median(sim[name]) - base_sim
+        wall = statistics.median(walls[name])
+        change = (base_wall / wall - 1) * 100
+        own = (passthrough_wall / wall - 1) * 100
+        print(
+            f"{name:17s} {step:>20s} {added:10.1f} {wall * 1e3:14.1f} {30 / wall:6.0f}"
+            f" {change:+9.1f}% {own:+13.1f}%"
+        )
+    print(
+        "step: the predictor's update (filter update + d-step prediction), target < 50 µs;"
+        " in sim: µs per sample over the perfect predictor; RTF change vs perfect"
+        " (target > -10 %) and vs a predictor that only reads its input"
+    )
+    load = np.loadtxt("/proc/loadavg", usecols=0) if _has_loadavg() else float("nan")
+    print(f"load average (1 min) at the end: {load:.2f} on a shared machine")
+
+
+def _has_loadavg():
+    try:
+        open("/proc/loadavg").close()
+    except OSError:
+        return False
+    return True
+
+
+if __name__ == "__main__":
+    main()
