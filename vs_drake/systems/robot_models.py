@@ -1,9 +1,9 @@
 """Robot models R(z) of Section 3: a zero-order hold at T_h followed by the low level.
 
 Each model is a small Diagram named like Fig. 3's R(z) block: ``command_hold``
-(ZOH_Th, Drake's ZeroOrderHold) samples the kinematic command ẋ_rCont(k) at t_k and
-holds it over [t_k, t_{k+1}); ``low_level`` turns the held command into the robot
-position. Three low levels are provided:
+(ZOH_Th, :class:`~vs_drake.systems.command_hold.CommandHold`) samples the kinematic
+command ẋ_rCont(k) at t_k and holds it over [t_k, t_{k+1}); ``low_level`` turns the
+held command into the robot position. Three low levels are provided:
 
 - ``integrator``: the discrete kinematic framework, R(z) = Int(z) = T_h/(z − 1);
 - ``continuous_integrator``: the continuous kinematic plant 1/s (Drake Integrator);
@@ -14,15 +14,11 @@ Ports: input ``velocity_command`` (the step-k command, unsampled), outputs
 ``position`` (x_r, exact at every sample instant) and ``held_command`` (the command
 being applied).
 
-Why the discrete low levels use a look-ahead output: Drake applies all discrete
-updates due at an instant simultaneously, from the values *before* that instant.
-At t_j the hold still outputs the command of the interval that just ended, so the
-low level's update σ(j) = A σ(j−1) + B u(j−1) leaves σ at the state of step j. Its
-output is y = C(A σ + B u_held) + x_r0, the state one step further along the held
-input: evaluated at t_j before the updates it is exactly x_r(j) = C σ(j) + x_r0,
-with no extra sample of delay, and it has no feedthrough from the controller (only
-from the hold), so the loop has no algebraic cycle. Between sample instants it
-already shows the value the next sample will read.
+Timing: the hold samples at t_k before the discrete updates of t_k, so a discrete
+low level updating at t_j reads the command of [t_j, t_{j+1}) and its state becomes
+σ(j+1) = A σ(j) + B u(j); its output C σ + x_r0, read at t_j before the updates, is
+x_r(j). Between sample instants a discrete low level already shows the value the
+next sample will read.
 """
 
 from __future__ import annotations
@@ -32,8 +28,9 @@ from fractions import Fraction
 
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import AffineSystem, Integrator, ZeroOrderHold
+from pydrake.systems.primitives import AffineSystem, Integrator
 
+from vs_drake.systems.command_hold import CommandHold
 from vs_drake.validation import check_axis_vector, check_period, check_size
 
 __all__ = [
@@ -58,7 +55,9 @@ class RobotModel(Diagram):
     def __init__(self, *, kinematic_period_s: float, low_level, low_level_period_s, size: int):
         super().__init__()
         builder = DiagramBuilder()
-        hold = builder.AddNamedSystem("command_hold", ZeroOrderHold(kinematic_period_s, size))
+        hold = builder.AddNamedSystem(
+            "command_hold", CommandHold(period_s=kinematic_period_s, size=size)
+        )
         plant = builder.AddNamedSystem("low_level", low_level)
         builder.Connect(hold.get_output_port(), plant.get_input_port())
         builder.ExportInput(hold.get_input_port(), "velocity_command")
@@ -120,8 +119,8 @@ def position_realization(period_s: float, numerator: Sequence[float], denominato
     return a, b, c
 
 
-def _look_ahead_system(a, b, c, *, period_s: float, initial_position: np.ndarray):
-    """AffineSystem σ ← Aσ + Bu, y = C(Aσ + Bu) + x_r0, one copy per axis."""
+def _sampled_system(a, b, c, *, period_s: float, initial_position: np.ndarray):
+    """AffineSystem σ ← Aσ + Bu, y = Cσ + x_r0, one copy per axis; σ = 0 is at rest."""
     size = initial_position.size
     eye = np.eye(size)
     a_all, b_all, c_all = np.kron(eye, a), np.kron(eye, b), np.kron(eye, c)
@@ -129,8 +128,8 @@ def _look_ahead_system(a, b, c, *, period_s: float, initial_position: np.ndarray
         A=a_all,
         B=b_all,
         f0=np.zeros(a_all.shape[0]),
-        C=c_all @ a_all,
-        D=c_all @ b_all,
+        C=c_all,
+        D=np.zeros((size, size)),
         y0=initial_position,
         time_period=period_s,
     )
@@ -142,7 +141,7 @@ def make_integrator_robot(*, kinematic_period_s: float, initial_position=0.0, si
     size = check_size(size)
     x0 = check_axis_vector("initial_position", initial_position, size)
     a, b, c = position_realization(period, [1.0], [1.0])
-    plant = _look_ahead_system(a, b, c, period_s=period, initial_position=x0)
+    plant = _sampled_system(a, b, c, period_s=period, initial_position=x0)
     return RobotModel(
         kinematic_period_s=period, low_level=plant, low_level_period_s=period, size=size
     )
@@ -188,5 +187,5 @@ def make_transfer_function_robot(
     size = check_size(size)
     x0 = check_axis_vector("initial_position", initial_position, size)
     a, b, c = position_realization(fast, numerator, denominator)
-    plant = _look_ahead_system(a, b, c, period_s=fast, initial_position=x0)
+    plant = _sampled_system(a, b, c, period_s=fast, initial_position=x0)
     return RobotModel(kinematic_period_s=slow, low_level=plant, low_level_period_s=fast, size=size)
