@@ -80,7 +80,7 @@ def test_a_file_is_loaded_and_overridden(tmp_path):
         ("Th=-0.04", "Th: must be > 0"),
         ("K=nan", "K: must be finite, got [nan]"),
         ("K=inf", "K: must be finite"),
-        ("x_r0=.inf", "x_r0: must be finite, got inf"),
+        ("x_r0=.inf", "x_r0: must be finite, got [inf]"),
         ("kv=0", "kv: must be non-zero"),
         ("K=-3", "K: must be >= 0"),
         ("K=[1, 2]", "K: must be one number"),
@@ -95,7 +95,7 @@ def test_a_file_is_loaded_and_overridden(tmp_path):
         ("K", "--set: expected key=value, got 'K'"),
         ("low_level_numerator=[1, 2, 3, 4]", "low_level_numerator: must not have a higher degree"),
         ("low_level_denominator=[0, 1]", "low_level_denominator: must have a non-zero leading"),
-        ("K=[]", "K: expected at least one number"),
+        ("K=[]", "K: expected at least one value"),
     ],
 )
 def test_bad_values_give_one_line_errors_naming_the_field(override, message):

@@ -39,7 +39,8 @@ __all__ = [
 ]
 
 SCHEMES = tuple(CONTROLLERS)
-ROBOTS = ("integrator", "continuous_integrator", "transfer_function")
+ROBOTS = ("integrator", "continuous_integrator", "transfer_function", "cartesian_urdf")
+TURNTABLE_TARGET = "turntable"  # the target of robot: cartesian_urdf
 PREDICTORS = ("perfect",)
 MAX_SAMPLES = 10_000_000  # kinematic samples in a run
 MAX_FAST_STEPS = 100_000_000  # low-level steps in a run
@@ -52,36 +53,76 @@ class ScenarioError(ValueError):
 
 
 @dataclass
+class CartesianOptions:
+    """The Section 6 experiment (robot: cartesian_urdf): gantry, low-level loops, turntable."""
+
+    gantry_model: str = "package://vs_drake/cartesian_gantry.urdf"
+    turntable_model: str = "package://vs_drake/turntable.urdf"
+    gantry_joints: list[str] = field(default_factory=lambda: ["x_joint", "y_joint", "z_joint"])
+    camera_body: str = "camera_optical"  # its origin is x_r
+    marker_body: str = "marker"  # its origin is x_t
+    turntable_joint: str = "turntable_joint"
+    turntable_speed_radps: float = 2 * math.pi / 2.5  # ω of Section 6.2
+    turntable_drive_gain_Nms_per_rad: float = 2.0  # speed servo b_t: J/b_t = 0.047 s
+    initial_marker_angle_rad: float = 0.0
+    # Low-level PI velocity loops (X, Y, Z), tuned for Fig. 10's 99 % settling times of a
+    # 0.7 m/s step, 0.33 s (X) and 0.25 s (Y): benchmarks/tune_velocity_loops.py.
+    proportional_gain_Ns_per_m: list[float] = field(default_factory=lambda: [1230.0, 790.0, 375.0])
+    integral_gain_N_per_m: list[float] = field(default_factory=lambda: [13700.0, 11300.0, 7000.0])
+    velocity_filter_time_constant_s: float = 0.003  # low-pass on M(z)'s estimate, 0 for none
+    encoder_resolution_m: float = 7.67e-6  # 2π·0.02 m / 16384 counts; 0 for exact
+    z_velocity_reference_mps: float = 0.0  # Z holds its position
+    integrator_accuracy: float = 1e-6  # relative accuracy of the error-controlled RK3
+
+
+@dataclass
 class Scenario:
-    """One simulation of a single-axis visual-servo loop (Sections 3–4)."""
+    """One simulation: a single-axis loop of Sections 3–4 or the Section 6 experiment."""
 
     name: str = ""  # free text shown in figure titles and summaries
     scheme: str = "proposed"  # proposed | corke | corke_predictive | pd
-    robot: str = "transfer_function"  # integrator | continuous_integrator | transfer_function
+    robot: str = "transfer_function"  # integrator | continuous_integrator | transfer_function | cartesian_urdf
     predictor: str = "perfect"  # perfect (Assumption 1)
+    # Per-axis fields take one number (for every axis) or one per axis (X, Y).
     K: list[float] = field(default_factory=lambda: [10.0])  # 1/s, C(z) = K; Eq. (33): 0.4/T_h
     Kd: list[float] = field(default_factory=lambda: [0.0])  # dimensionless, pd only
     Th: float = 0.04  # s, kinematic (camera) period T_h
-    n: int = 10  # T_h / T_s, low-level rate ratio (transfer_function robot only)
+    n: int = 10  # T_h / T_s, low-level rate ratio (transfer_function, cartesian_urdf)
     d: int = 2  # camera delay in samples of T_h
     kv: float = 1.0  # camera gain k_v
-    target: str = "2*t"  # x_t(t) in m, an expression of t in s
+    target: str = "2*t"  # x_t(t) in m, an expression of t in s; "turntable" for cartesian_urdf
     dx_ref: str = "0"  # Δx_Ref(t) in m, an expression of t in s
     t_final: float = 30.0  # s, last sample time (inclusive)
-    x_r0: float = 0.0  # m, robot position at t = 0 (at rest)
+    x_r0: list[float] = field(default_factory=lambda: [0.0])  # m, per axis, at rest at t = 0
     saturation: float | None = None  # m/s, |ẋ_rCont| limit; null for none
     low_level_numerator: list[float] = field(default_factory=lambda: list(EQ35_NUMERATOR))
     low_level_denominator: list[float] = field(default_factory=lambda: list(EQ35_DENOMINATOR))
+    cartesian: CartesianOptions = field(default_factory=CartesianOptions)
 
     # -- derived quantities, valid after load_scenario() ------------------------------
     def periods(self) -> MultiRatePeriods:
         """The exact (T_h, T_s) pair; T_s = T_h unless the robot has a fast low level."""
-        ratio = self.n if self.robot == "transfer_function" else 1
+        ratio = self.n if self.robot in ("transfer_function", "cartesian_urdf") else 1
         return commensurate_periods(self.Th, ratio)
+
+    @property
+    def num_axes(self) -> int:
+        """1 for the single-axis loops, 2 (X, Y) for the Cartesian robot."""
+        return 2 if self.robot == "cartesian_urdf" else 1
+
+    @property
+    def axis_names(self) -> tuple[str, ...]:
+        return ("x", "y") if self.num_axes == 2 else ("x",)
+
+    def per_axis(self, name: str) -> np.ndarray:
+        """A per-axis field (K, Kd, x_r0) broadcast to one value per axis."""
+        return np.broadcast_to(
+            np.asarray(getattr(self, name), dtype=float), (self.num_axes,)
+        ).copy()
 
     def gains(self) -> np.ndarray:
         """K per axis (1/s)."""
-        return np.asarray(self.K, dtype=float)
+        return self.per_axis("K")
 
     def target_expression(self) -> Expression:
         return parse_expression(self.target)
@@ -110,13 +151,19 @@ def load_scenario(source: str | Path | None = None, overrides: Iterable[str] = (
     """Loads a scenario file (or a packaged scenario name, or the defaults for None).
 
     ``overrides`` are ``key=value`` strings applied on top; the value is parsed as
-    YAML (``K=15``, ``saturation=null``, ``K=[3, 4]``, ``target=2*sin(pi/2*t)``).
+    YAML (``K=15``, ``saturation=null``, ``K=[3, 4]``, ``target=2*sin(pi/2*t)``);
+    nested fields are reached with dots (``cartesian.encoder_resolution_m=0``).
     Raises :class:`ScenarioError` for anything wrong.
     """
     data = _read_source(source) if source is not None else {}
     for item in overrides:
-        key, value = _parse_override(item)
-        data[key] = value
+        path, value = _parse_override(item)
+        target = data
+        for part in path[:-1]:
+            existing = target.get(part)
+            target[part] = dict(existing) if isinstance(existing, dict) else {}
+            target = target[part]
+        target[path[-1]] = value
     return scenario_from_mapping(data)
 
 
@@ -153,30 +200,48 @@ def _read_source(source: str | Path) -> dict:
     return dict(data)
 
 
-def _parse_override(item: str) -> tuple[str, object]:
+def _parse_override(item: str) -> tuple[list[str], object]:
     if not isinstance(item, str) or "=" not in item:
         raise ScenarioError(f"--set: expected key=value, got {item!r}")
     key, text = item.split("=", 1)
-    key = key.strip()
-    if key not in _FIELDS:
-        raise ScenarioError(f"--set: unknown field {key!r} (known: {', '.join(_FIELDS)})")
+    path = [part.strip() for part in key.split(".")]
+    schema = Scenario
+    for depth, part in enumerate(path):
+        fields = _fields(schema)
+        if part not in fields:
+            where = ".".join(path[:depth]) or "scenario"
+            raise ScenarioError(
+                f"--set: unknown field {key.strip()!r} ({where} has: {', '.join(fields)})"
+            )
+        schema = _hints(schema)[part]
+        if depth < len(path) - 1 and not dataclasses.is_dataclass(schema):
+            raise ScenarioError(f"--set: {'.'.join(path[: depth + 1])!r} has no fields")
     try:
         value = yaml.safe_load(text) if text.strip() else ""
     except yaml.YAMLError:
         value = text  # e.g. an expression YAML cannot read; the field check decides
-    return key, value
+    return path, value
 
 
 # -- field checks ----------------------------------------------------------------------
-_FIELDS = {f.name: f for f in dataclasses.fields(Scenario)}
-_HINTS = typing.get_type_hints(Scenario)
+def _fields(schema) -> list[str]:
+    return [f.name for f in dataclasses.fields(schema)]
 
 
-def _check_types(data: Mapping) -> dict:
-    unknown = [k for k in data if k not in _FIELDS]
+def _hints(schema) -> dict:
+    return typing.get_type_hints(schema)
+
+
+def _check_types(data: Mapping, schema=Scenario, prefix: str = "") -> dict:
+    fields = _fields(schema)
+    unknown = [k for k in data if k not in fields]
     if unknown:
-        raise ScenarioError(f"scenario: unknown field {unknown[0]!r} (known: {', '.join(_FIELDS)})")
-    return {key: _check_value(key, _HINTS[key], value) for key, value in data.items()}
+        where = prefix.rstrip(".") or "scenario"
+        raise ScenarioError(
+            f"{where}: unknown field {prefix + str(unknown[0])!r} (known: {', '.join(fields)})"
+        )
+    hints = _hints(schema)
+    return {key: _check_value(prefix + key, hints[key], value) for key, value in data.items()}
 
 
 def _check_value(key: str, hint, value):
@@ -187,6 +252,10 @@ def _check_value(key: str, hint, value):
         if optional:
             return None
         raise ScenarioError(f"{key}: must not be null")
+    if dataclasses.is_dataclass(base):
+        if not isinstance(value, dict):
+            raise ScenarioError(f"{key}: expected a mapping of fields, got {value!r}")
+        return _check_types(value, base, f"{key}.")
     if base is str:
         if isinstance(value, bool | list | dict):
             raise ScenarioError(f"{key}: expected text, got {value!r}")
@@ -201,8 +270,9 @@ def _check_value(key: str, hint, value):
     if typing.get_origin(base) is list:
         items = value if isinstance(value, list) else [value]
         if not items:
-            raise ScenarioError(f"{key}: expected at least one number, got []")
-        return [_as_number(key, v) for v in items]
+            raise ScenarioError(f"{key}: expected at least one value, got []")
+        (item_type,) = typing.get_args(base)
+        return [_check_value(key, item_type, v) for v in items]
     raise AssertionError(f"unhandled field type {hint} for {key}")
 
 
@@ -236,6 +306,8 @@ def _validate(s: Scenario) -> None:
         fail("predictor", f"must be one of {' | '.join(PREDICTORS)}", s.predictor)
     for key in ("Th", "kv", "t_final", "x_r0"):
         finite(key, getattr(s, key))
+    if len(s.x_r0) not in (1, s.num_axes):
+        fail("x_r0", f"must be one number or {s.num_axes} (one per axis)", s.x_r0)
     if s.Th <= 0:
         fail("Th", "must be > 0", s.Th)
     if not 1 <= s.n <= MAX_RATIO:
@@ -249,8 +321,9 @@ def _validate(s: Scenario) -> None:
     for key in ("K", "Kd"):
         value = getattr(s, key)
         finite(key, value)
-        if len(value) != 1:
-            fail(key, "must be one number (this scenario has one axis)", value)
+        if len(value) not in (1, s.num_axes):
+            axes = "one axis" if s.num_axes == 1 else f"{s.num_axes} axes"
+            fail(key, f"must be one number or one per axis (this scenario has {axes})", value)
         if any(v < 0 for v in value):
             fail(key, "must be >= 0", value)
     if s.saturation is not None:
@@ -280,7 +353,14 @@ def _validate(s: Scenario) -> None:
     if periods.num_samples(s.t_final) * periods.ratio > MAX_FAST_STEPS:
         fail("t_final", f"gives more than {MAX_FAST_STEPS} low-level steps", s.t_final)
     times = np.arange(periods.num_samples(s.t_final)) * periods.kinematic_s
-    for key in ("target", "dx_ref"):
+    expressions = ["dx_ref"]
+    if s.robot == "cartesian_urdf":
+        if s.target != TURNTABLE_TARGET:
+            fail("target", f"must be {TURNTABLE_TARGET!r} for robot cartesian_urdf", s.target)
+        _validate_cartesian(s.cartesian)
+    else:
+        expressions.append("target")
+    for key in expressions:
         text = getattr(s, key)
         try:
             expression = parse_expression(text)
@@ -290,3 +370,32 @@ def _validate(s: Scenario) -> None:
         bad = ~np.isfinite(values)
         if bad.any():
             fail(key, f"is not finite at t={times[bad][0]:g} s", text)
+
+
+def _validate_cartesian(c: CartesianOptions) -> None:
+    def fail(key, message, value):
+        raise ScenarioError(f"cartesian.{key}: {message}, got {value!r}")
+
+    for key in ("turntable_speed_radps", "initial_marker_angle_rad", "z_velocity_reference_mps"):
+        if not math.isfinite(getattr(c, key)):
+            fail(key, "must be finite", getattr(c, key))
+    for key in ("turntable_drive_gain_Nms_per_rad", "integrator_accuracy"):
+        value = getattr(c, key)
+        if not (math.isfinite(value) and value > 0):
+            fail(key, "must be > 0", value)
+    if c.integrator_accuracy >= 1:
+        fail("integrator_accuracy", "must be < 1", c.integrator_accuracy)
+    for key in ("velocity_filter_time_constant_s", "encoder_resolution_m"):
+        value = getattr(c, key)
+        if not (math.isfinite(value) and value >= 0):
+            fail(key, "must be >= 0", value)
+    if len(c.gantry_joints) != 3:
+        fail("gantry_joints", "must name the X, Y and Z joints", c.gantry_joints)
+    for key in ("proportional_gain_Ns_per_m", "integral_gain_N_per_m"):
+        value = getattr(c, key)
+        if len(value) not in (1, 3):
+            fail(key, "must be one number or three (X, Y, Z)", value)
+        if not all(math.isfinite(v) and v >= 0 for v in value):
+            fail(key, "must be finite and >= 0", value)
+    if not all(v > 0 for v in c.proportional_gain_Ns_per_m):
+        fail("proportional_gain_Ns_per_m", "must be > 0", c.proportional_gain_Ns_per_m)

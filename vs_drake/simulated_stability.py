@@ -42,7 +42,7 @@ def assess_stability(
 ) -> StabilityVerdict:
     """Classifies the closed loop of ``scenario`` from its simulated free response."""
     nominal = nominal if nominal is not None else simulate(scenario)
-    perturbed = simulate(scenario.replace(x_r0=scenario.x_r0 + PERTURBATION_M))
+    perturbed = simulate(scenario.replace(x_r0=[x + PERTURBATION_M for x in scenario.x_r0]))
     diverged = [r.diverged_at for r in (nominal, perturbed) if r.diverged]
     if diverged:
         return StabilityVerdict("unstable", math.inf, min(diverged))

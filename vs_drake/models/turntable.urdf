@@ -1,0 +1,36 @@
+<?xml version="1.0"?>
+<!--
+  The turntable of Perez-Vidal et al. (2009), Section 6.2: a disk on a revolute joint
+  about the world Z axis, its top surface in the plane z = 0 (parallel to the robot's
+  X-Y plane), with a coloured circular marker whose centre is 0.177 m from the axle.
+  The joint has no friction: set turning at omega = 2 pi / 2.5 rad/s it keeps turning
+  (the axis is vertical, so gravity exerts no torque).
+-->
+<robot name="turntable">
+  <material name="black"><color rgba="0.08 0.08 0.08 1"/></material>
+  <material name="grey"><color rgba="0.45 0.45 0.45 1"/></material>
+  <material name="marker_red"><color rgba="0.9 0.1 0.1 1"/></material>
+
+  <link name="turntable_base">
+    <visual><origin xyz="0 0 -0.33"/><geometry><cylinder radius="0.06" length="0.6"/></geometry><material name="grey"/></visual>
+    <inertial><mass value="20"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+
+  <link name="disk">
+    <visual><origin xyz="0 0 -0.01"/><geometry><cylinder radius="0.25" length="0.02"/></geometry><material name="black"/></visual>
+    <inertial><origin xyz="0 0 -0.01"/><mass value="3"/>
+      <inertia ixx="0.047" iyy="0.047" izz="0.094" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="turntable_joint" type="continuous">
+    <parent link="turntable_base"/><child link="disk"/>
+    <origin xyz="0 0 0"/><axis xyz="0 0 1"/>
+  </joint>
+
+  <link name="marker">
+    <!-- A painted disk 0.06 m across, 0.5 mm proud of the surface so it renders on top. -->
+    <visual><origin xyz="0 0 0.00025"/><geometry><cylinder radius="0.03" length="0.0005"/></geometry><material name="marker_red"/></visual>
+  </link>
+  <joint name="marker_mount" type="fixed">
+    <parent link="disk"/><child link="marker"/><origin xyz="0.177 0 0"/>
+  </joint>
+</robot>

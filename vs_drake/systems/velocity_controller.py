@@ -1,0 +1,141 @@
+"""VelocityPIController: the low-level joint velocity loop D(z), M(z) of Fig. 3, at T_s."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from vs_drake.validation import check_axis_vector, check_period, check_size
+
+__all__ = ["VelocityPIController"]
+
+
+class VelocityPIController(LeafSystem):
+    r"""PI velocity control with an encoder velocity estimate, one loop per axis.
+
+    At every t_j = j·T_s, from the encoder position p(j) and the held velocity
+    reference v_ref(j) = ẋ_rCont(k) (Fig. 3):
+
+    .. math::
+
+        \hat v(j) &= M(z)\,p = \frac{p(j) - p(j-1)}{T_s}
+            \quad\text{(backward Euler, Section 2)} \\
+        v_f(j) &= a\,v_f(j-1) + (1 - a)\,\hat v(j), \quad a = e^{-T_s/\tau}
+            \quad\text{(optional low-pass, Section 6.2; } \tau = 0 \Rightarrow a = 0) \\
+        e(j) &= v_{ref}(j) - v_f(j) \\
+        F(j) &= \mathrm{sat}_{F_{max}}\big(K_p\,e(j) + I(j-1) + K_i T_s\,e(j)\big)
+            \quad\text{i.e. } D(z) = K_p + K_i T_s \tfrac{z}{z-1} \\
+        I(j) &= I(j-1) + K_i T_s\,e(j) \quad\text{unless the force is saturated and } e(j)
+            \text{ pushes further into the limit (anti-windup by clamping).}
+
+    The force F(j) is held over [t_j, t_{j+1}) (the ZOH_Ts of Fig. 3): the output is
+    state, so the continuous plant sees a piecewise-constant force computed from the
+    encoder sample at t_j. At rest before t = 0 (p(−1) = p(0), v_f = 0); the integral
+    starts at ``initial_integral_N`` (e.g. the weight an axis carries).
+
+    .. pydrake_system::
+
+        name: VelocityPIController
+        input_ports:
+        - velocity_reference
+        - measured_position
+        output_ports:
+        - actuator_force
+        - estimated_velocity
+
+    Args:
+        period_s: T_s (s).
+        proportional_gain_Ns_per_m: K_p per axis (N·s/m), > 0.
+        integral_gain_N_per_m: K_i per axis (N/m), >= 0.
+        force_limit_N: F_max per axis (N), > 0: the actuator's peak force.
+        filter_time_constant_s: τ of the velocity low-pass (s), >= 0; 0 for none.
+        initial_integral_N: I(−1) per axis (N).
+        size: number of axes.
+    """
+
+    def __init__(
+        self,
+        *,
+        period_s: float,
+        proportional_gain_Ns_per_m,
+        integral_gain_N_per_m,
+        force_limit_N,
+        filter_time_constant_s=0.0,
+        initial_integral_N=0.0,
+        size: int = 1,
+    ):
+        super().__init__()
+        self._period_s = check_period("period_s", period_s)
+        self._size = check_size(size)
+        self._kp = check_axis_vector("proportional_gain_Ns_per_m", proportional_gain_Ns_per_m, size)
+        if np.any(self._kp <= 0):
+            raise ValueError(
+                f"proportional_gain_Ns_per_m must be > 0, got {proportional_gain_Ns_per_m!r}"
+            )
+        self._ki = check_axis_vector(
+            "integral_gain_N_per_m", integral_gain_N_per_m, size, minimum=0.0
+        )
+        self._force_limit = check_axis_vector("force_limit_N", force_limit_N, size)
+        if np.any(self._force_limit <= 0):
+            raise ValueError(f"force_limit_N must be > 0, got {force_limit_N!r}")
+        tau = check_axis_vector("filter_time_constant_s", filter_time_constant_s, size, minimum=0.0)
+        self._filter_pole = np.array([math.exp(-self._period_s / t) if t > 0 else 0.0 for t in tau])
+        initial_integral = check_axis_vector("initial_integral_N", initial_integral_N, size)
+
+        self._reference_port = self.DeclareVectorInputPort("velocity_reference", size)
+        self._position_port = self.DeclareVectorInputPort("measured_position", size)
+        self._previous_position = self.DeclareDiscreteState(size)
+        self._filtered_velocity = self.DeclareDiscreteState(size)
+        self._integral = self.DeclareDiscreteState(initial_integral)
+        self._force = self.DeclareDiscreteState(size)
+        self._started = self.DeclareDiscreteState(1)
+        self.DeclarePeriodicDiscreteUpdateEvent(self._period_s, 0.0, self._update)
+        self._force_port = self.DeclareVectorOutputPort(
+            "actuator_force",
+            BasicVector(size),
+            self._output_of(self._force),
+            prerequisites_of_calc={self.xd_ticket()},
+        )
+        self._velocity_port = self.DeclareVectorOutputPort(
+            "estimated_velocity",
+            BasicVector(size),
+            self._output_of(self._filtered_velocity),
+            prerequisites_of_calc={self.xd_ticket()},
+        )
+
+    @property
+    def period_s(self) -> float:
+        return self._period_s
+
+    @property
+    def force_limit_N(self) -> np.ndarray:
+        return self._force_limit.copy()
+
+    def _output_of(self, group):
+        return lambda context, output: output.SetFromVector(
+            context.get_discrete_state(group).get_value()
+        )
+
+    def _update(self, context, discrete_state):
+        position = self._position_port.Eval(context)
+        started = context.get_discrete_state(self._started).get_value()[0]
+        if started:
+            previous = context.get_discrete_state(self._previous_position).get_value()
+            raw_velocity = (position - previous) / self._period_s
+        else:
+            raw_velocity = np.zeros(self._size)
+        filtered = context.get_discrete_state(self._filtered_velocity).get_value()
+        velocity = self._filter_pole * filtered + (1.0 - self._filter_pole) * raw_velocity
+        error = self._reference_port.Eval(context) - velocity
+        integral = context.get_discrete_state(self._integral).get_value()
+        candidate = integral + self._ki * self._period_s * error
+        unsaturated = self._kp * error + candidate
+        force = np.clip(unsaturated, -self._force_limit, self._force_limit)
+        winding_up = (force != unsaturated) & (np.sign(error) == np.sign(unsaturated))
+        discrete_state.set_value(self._previous_position, position)
+        discrete_state.set_value(self._filtered_velocity, velocity)
+        discrete_state.set_value(self._integral, np.where(winding_up, integral, candidate))
+        discrete_state.set_value(self._force, force)
+        discrete_state.set_value(self._started, [1.0])
