@@ -81,7 +81,8 @@ class Scenario:
 
     name: str = ""  # free text shown in figure titles and summaries
     scheme: str = "proposed"  # proposed | corke | corke_predictive | pd
-    robot: str = "transfer_function"  # integrator | continuous_integrator | transfer_function | cartesian_urdf
+    # integrator | continuous_integrator | transfer_function | cartesian_urdf
+    robot: str = "transfer_function"
     predictor: str = "perfect"  # perfect (Assumption 1)
     # Per-axis fields take one number (for every axis) or one per axis (X, Y).
     K: list[float] = field(default_factory=lambda: [10.0])  # 1/s, C(z) = K; Eq. (33): 0.4/T_h

@@ -23,7 +23,9 @@ def check_size(value) -> int:
     return value
 
 
-def check_axis_vector(name: str, value, size: int, *, minimum: float | None = None) -> np.ndarray:
+def check_axis_vector(
+    name: str, value, size: int, *, minimum: float | None = None, positive: bool = False
+) -> np.ndarray:
     """A scalar (broadcast to every axis) or one finite number per axis."""
     array = np.atleast_1d(np.asarray(value, dtype=float)) if _is_numeric(value) else None
     if array is None or array.ndim != 1 or array.size not in (1, size):
@@ -32,6 +34,8 @@ def check_axis_vector(name: str, value, size: int, *, minimum: float | None = No
         raise ValueError(f"{name} must be finite, got {value!r}")
     if minimum is not None and np.any(array < minimum):
         raise ValueError(f"{name} must be >= {minimum}, got {value!r}")
+    if positive and np.any(array <= 0):
+        raise ValueError(f"{name} must be > 0, got {value!r}")
     return np.broadcast_to(array, (size,)).copy()
 
 
