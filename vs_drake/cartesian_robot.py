@@ -73,9 +73,9 @@ def add_cartesian_plant(builder: DiagramBuilder, options) -> CartesianPlant:
                 f"gantry_model: joint {joint.name()!r} has no actuator (add a <transmission>)"
             )
         limits.append(actuators[0].effort_limit())
-    for name in (options.camera_body, options.marker_body):
-        if not plant.HasBodyNamed(name):
-            raise CartesianModelError(f"the models have no body (link) named {name!r}")
+    for name in (options.camera_frame, options.marker_frame):
+        if not plant.HasFrameNamed(name):
+            raise CartesianModelError(f"the models have no frame named {name!r}")
     spin = _joint(plant, options.turntable_joint, turntable, "turntable_model")
     if plant.num_actuated_dofs(turntable) != 0:
         raise CartesianModelError(

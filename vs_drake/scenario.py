@@ -41,6 +41,7 @@ __all__ = [
 SCHEMES = tuple(CONTROLLERS)
 ROBOTS = ("integrator", "continuous_integrator", "transfer_function", "cartesian_urdf")
 TURNTABLE_TARGET = "turntable"  # the target of robot: cartesian_urdf
+INTEGRATION_SCHEMES = ("runge_kutta2", "runge_kutta3", "runge_kutta5", "semi_explicit_euler")
 PREDICTORS = ("perfect",)
 MAX_SAMPLES = 10_000_000  # kinematic samples in a run
 MAX_FAST_STEPS = 100_000_000  # low-level steps in a run
@@ -59,8 +60,8 @@ class CartesianOptions:
     gantry_model: str = "package://vs_drake/cartesian_gantry.urdf"
     turntable_model: str = "package://vs_drake/turntable.urdf"
     gantry_joints: list[str] = field(default_factory=lambda: ["x_joint", "y_joint", "z_joint"])
-    camera_body: str = "camera_optical"  # its origin is x_r
-    marker_body: str = "marker"  # its origin is x_t
+    camera_frame: str = "camera_optical"  # its origin is x_r
+    marker_frame: str = "marker"  # its origin is x_t
     turntable_joint: str = "turntable_joint"
     turntable_speed_radps: float = 2 * math.pi / 2.5  # ω of Section 6.2
     turntable_drive_gain_Nms_per_rad: float = 2.0  # speed servo b_t: J/b_t = 0.047 s
@@ -72,7 +73,10 @@ class CartesianOptions:
     velocity_filter_time_constant_s: float = 0.003  # low-pass on M(z)'s estimate, 0 for none
     encoder_resolution_m: float = 7.67e-6  # 2π·0.02 m / 16384 counts; 0 for exact
     z_velocity_reference_mps: float = 0.0  # Z holds its position
-    integrator_accuracy: float = 1e-6  # relative accuracy of the error-controlled RK3
+    # Continuous-plant integration: fixed steps of T_s (one per PI period, the force being
+    # constant over each), or error-controlled at `integration_accuracy` when it is set.
+    integration_scheme: str = "runge_kutta2"
+    integration_accuracy: float | None = None
 
 
 @dataclass
@@ -380,12 +384,19 @@ def _validate_cartesian(c: CartesianOptions) -> None:
     for key in ("turntable_speed_radps", "initial_marker_angle_rad", "z_velocity_reference_mps"):
         if not math.isfinite(getattr(c, key)):
             fail(key, "must be finite", getattr(c, key))
-    for key in ("turntable_drive_gain_Nms_per_rad", "integrator_accuracy"):
-        value = getattr(c, key)
-        if not (math.isfinite(value) and value > 0):
-            fail(key, "must be > 0", value)
-    if c.integrator_accuracy >= 1:
-        fail("integrator_accuracy", "must be < 1", c.integrator_accuracy)
+    if not (
+        math.isfinite(c.turntable_drive_gain_Nms_per_rad) and c.turntable_drive_gain_Nms_per_rad > 0
+    ):
+        fail("turntable_drive_gain_Nms_per_rad", "must be > 0", c.turntable_drive_gain_Nms_per_rad)
+    if c.integration_scheme not in INTEGRATION_SCHEMES:
+        fail(
+            "integration_scheme",
+            f"must be one of {' | '.join(INTEGRATION_SCHEMES)}",
+            c.integration_scheme,
+        )
+    accuracy = c.integration_accuracy
+    if accuracy is not None and not (math.isfinite(accuracy) and 0 < accuracy < 1):
+        fail("integration_accuracy", "must be in (0, 1) or null", accuracy)
     for key in ("velocity_filter_time_constant_s", "encoder_resolution_m"):
         value = getattr(c, key)
         if not (math.isfinite(value) and value >= 0):

@@ -7,7 +7,7 @@ import math
 import os
 import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +15,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, EventStatus
 from pydrake.systems.primitives import LogVectorOutput
 
-from vs_drake.builder import LOGGED_OUTPUTS, build_diagram
+from vs_drake.builder import build_diagram
 from vs_drake.scenario import Scenario
 
 __all__ = ["SimulationResult", "simulate", "write_csv", "CSV_COLUMNS", "DIVERGENCE_LIMIT_M"]
@@ -26,7 +26,11 @@ CSV_COLUMNS = ("t", "x_t", "x_r", "dx", "dx_ref", "u")
 
 @dataclass
 class SimulationResult:
-    """Samples at t_k = k·T_h, k = 0 … (to t_final, or to the divergence)."""
+    """Samples at t_k = k·T_h, k = 0 … (to t_final, or to the divergence).
+
+    Signals are 1-D arrays (samples,) for a single-axis scenario and 2-D arrays
+    (samples, axes) — axes X, Y — for the Cartesian experiment.
+    """
 
     scenario: Scenario
     t: np.ndarray  # s
@@ -38,6 +42,7 @@ class SimulationResult:
     predicted_target: np.ndarray  # m, x̂_t(k)
     diverged_at: float | None  # s, first time |x_r| > limit or non-finite; None if not
     wall_time_s: float
+    extras: dict = field(default_factory=dict)  # other logged outputs (robot_velocity, …)
 
     @property
     def dx(self) -> np.ndarray:
@@ -66,39 +71,52 @@ class SimulationResult:
         return float(np.max(np.abs(self.error[window])))
 
 
+_SIGNALS = {  # SimulationResult field: diagram output
+    "x_t": "target_position",
+    "x_r": "robot_position",
+    "dx_ref": "dx_ref",
+    "u": "velocity_command",
+    "delayed_measurement": "delayed_measurement",
+    "predicted_target": "predicted_target_position",
+}
+
+
 def simulate(
     scenario: Scenario, *, divergence_limit_m: float = DIVERGENCE_LIMIT_M
 ) -> SimulationResult:
     """Simulates ``scenario`` from 0 to its t_final with Drake's Simulator.
 
-    Every logged sample is read at t_k before the discrete updates of t_k, i.e. the
-    step-k values of the difference equations. A run whose robot position leaves
-    ±``divergence_limit_m`` or becomes non-finite stops there (Simulator monitor) and
-    keeps the samples so far; ``diverged_at`` says when.
+    Every output of the scenario's diagram is logged at t_k before the discrete
+    updates of t_k, i.e. the step-k values of the difference equations. A run whose
+    robot position leaves ±``divergence_limit_m`` or becomes non-finite stops there
+    (Simulator monitor) and keeps the samples so far; ``diverged_at`` says when.
     """
     periods = scenario.periods()
     builder = DiagramBuilder()
     loop = builder.AddNamedSystem("loop", build_diagram(scenario))
     loggers = {
-        name: LogVectorOutput(loop.GetOutputPort(name), builder, periods.kinematic_s)
-        for name in LOGGED_OUTPUTS
+        loop.get_output_port(i).get_name(): LogVectorOutput(
+            loop.get_output_port(i), builder, periods.kinematic_s
+        )
+        for i in range(loop.num_output_ports())
     }
     diagram = builder.Build()
     simulator = Simulator(diagram)
+    if scenario.robot == "cartesian_urdf":
+        from vs_drake.cartesian_experiment import configure_simulator
+
+        configure_simulator(simulator, scenario)
     root_context = simulator.get_mutable_context()
     loop_context = loop.GetMyContextFromRoot(root_context)
     robot_position = loop.GetOutputPort("robot_position")
     diverged_at: list[float] = []
-
     succeeded = EventStatus.Succeeded()
+    limit = divergence_limit_m
 
     def monitor(context):
         # Plain comparisons: NaN fails them, and numpy reductions would cost more than
         # the rest of a fast step.
-        if all(
-            -divergence_limit_m <= x <= divergence_limit_m
-            for x in robot_position.Eval(loop_context)
-        ):
+        if all(-limit <= x <= limit for x in robot_position.Eval(loop_context)):
             return succeeded
         diverged_at.append(context.get_time())
         return EventStatus.ReachedTermination(diagram, "diverged")
@@ -112,29 +130,39 @@ def simulate(
     wall = time.perf_counter() - start
 
     logs = {name: logger.FindLog(root_context) for name, logger in loggers.items()}
-    t = logs["robot_position"].sample_times().copy()
+    single_axis = scenario.num_axes == 1
 
-    def row(name):
-        return logs[name].data()[0].copy()
+    def samples(name):
+        data = logs[name].data()
+        return data[0].copy() if single_axis and data.shape[0] == 1 else data.T.copy()
 
+    signals = {key: samples(port) for key, port in _SIGNALS.items()}
+    extras = {name: samples(name) for name in logs if name not in _SIGNALS.values()}
     return SimulationResult(
         scenario=scenario,
-        t=t,
-        x_t=row("target_position"),
-        x_r=row("robot_position"),
-        dx_ref=row("dx_ref"),
-        u=row("velocity_command"),
-        delayed_measurement=row("delayed_measurement"),
-        predicted_target=row("predicted_target_position"),
+        t=logs["robot_position"].sample_times().copy(),
         diverged_at=diverged_at[0] if diverged_at else None,
         wall_time_s=wall,
+        extras=extras,
+        **signals,
     )
 
 
 def write_csv(result: SimulationResult, path: str | Path) -> None:
-    """Writes ``t,x_t,x_r,dx,dx_ref,u``, one row per T_h sample, atomically."""
-    columns = (result.t, result.x_t, result.x_r, result.dx, result.dx_ref, result.u)
-    write_rows_atomically(path, CSV_COLUMNS, zip(*columns, strict=True))
+    """One row per T_h sample, written atomically.
+
+    Single axis: ``t,x_t,x_r,dx,dx_ref,u``. Several axes: ``t`` then, per axis a (x, y),
+    ``x_t_a,x_r_a,dx_a,dx_ref_a,u_a``.
+    """
+    names = ("x_t", "x_r", "dx", "dx_ref", "u")
+    signals = [result.x_t, result.x_r, result.dx, result.dx_ref, result.u]
+    if result.x_r.ndim == 1:
+        header, columns = CSV_COLUMNS, [result.t, *signals]
+    else:
+        axes = result.scenario.axis_names
+        header = ["t"] + [f"{name}_{axis}" for axis in axes for name in names]
+        columns = [result.t] + [signal[:, a] for a in range(len(axes)) for signal in signals]
+    write_rows_atomically(path, header, zip(*columns, strict=True))
 
 
 def write_rows_atomically(path: str | Path, header, rows) -> None:

@@ -9,7 +9,7 @@
   above the turntable axle, so q_x and q_y are the camera's world x and y.
     x_joint  bridge along X   travel +-1.0 m   moving mass 60 kg (bridge 30 + Y 18 + Z 10 + tool 2)
     y_joint  carriage along Y travel +-0.6 m   moving mass 30 kg (carriage 18 + Z 10 + tool 2)
-    z_joint  ram along Z      travel +-0.3 m   moving mass 12 kg (ram 10 + tool 2)
+    z_joint  ram along Z      travel +-0.3 m   moving mass 12 kg (ram and tool plate)
   Viscous friction of guides and drive (URDF damping; Drake models no Coulomb joint
   friction): X 40, Y 25, Z 30 N s/m.
 
@@ -19,8 +19,8 @@
     Z:    11 Nm stall -> 550 N peak (effort limit),  6 Nm nominal   -> 300 N continuous
   The low-level controllers clamp to the peak force (vs_drake/cartesian_robot.py).
 
-  Frames: end_effector at the ram's lower end; camera_optical (fixed) follows Drake's
-  camera convention, +Z along the optical axis (pointing down, normal to the turntable),
+  Frames (on the ram, no bodies of their own): end_effector at the ram's lower end;
+  camera_optical follows Drake's camera convention, +Z along the optical axis (pointing down, normal to the turntable),
   +X along world X, +Y along world -Y (image rows grow towards world -y).
 -->
 <robot name="cartesian_gantry">
@@ -65,30 +65,22 @@
 
   <link name="z_ram">
     <visual><origin xyz="0 0 0.2"/><geometry><box size="0.08 0.08 0.6"/></geometry><material name="steel"/></visual>
-    <inertial><origin xyz="0 0 0.2"/><mass value="10"/>
-      <inertia ixx="0.31" iyy="0.31" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+    <!-- Tool plate with the camera at the ram's lower end (z = -0.1 in this link). -->
+    <visual><origin xyz="0 0 -0.07"/><geometry><box size="0.1 0.07 0.06"/></geometry><material name="orange"/></visual>
+    <inertial><origin xyz="0 0 0.15"/><mass value="12"/>
+      <inertia ixx="0.40" iyy="0.40" izz="0.02" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="z_joint" type="prismatic">
     <parent link="y_carriage"/><child link="z_ram"/>
-    <origin xyz="0 0 -0.1"/><axis xyz="0 0 1"/>
+    <origin xyz="0 0 0"/><axis xyz="0 0 1"/>
     <limit lower="-0.3" upper="0.3" effort="550" velocity="1.0"/>
     <dynamics damping="30"/>
   </joint>
 
-  <link name="end_effector">
-    <visual><origin xyz="0 0 0.03"/><geometry><box size="0.1 0.07 0.06"/></geometry><material name="orange"/></visual>
-    <inertial><origin xyz="0 0 0.03"/><mass value="2"/>
-      <inertia ixx="0.002" iyy="0.002" izz="0.002" ixy="0" ixz="0" iyz="0"/></inertial>
-  </link>
-  <joint name="tool_mount" type="fixed">
-    <parent link="z_ram"/><child link="end_effector"/><origin xyz="0 0 0"/>
-  </joint>
-
-  <link name="camera_optical"/>
-  <joint name="camera_mount" type="fixed">
-    <parent link="end_effector"/><child link="camera_optical"/>
-    <origin xyz="0 0 0" rpy="3.141592653589793 0 0"/>
-  </joint>
+  <!-- The tool plate and camera ride on the ram: frames, not bodies, so the dynamics
+       carry no massless links (the ram's 12 kg includes them). -->
+  <frame name="end_effector" link="z_ram" xyz="0 0 -0.1" rpy="0 0 0"/>
+  <frame name="camera_optical" link="z_ram" xyz="0 0 -0.1" rpy="3.141592653589793 0 0"/>
 
   <transmission name="x_transmission">
     <type>transmission_interface/SimpleTransmission</type>

@@ -18,6 +18,9 @@
 
   <link name="disk">
     <visual><origin xyz="0 0 -0.01"/><geometry><cylinder radius="0.25" length="0.02"/></geometry><material name="black"/></visual>
+    <!-- The marker: a painted disk 0.06 m across centred on frame "marker", 0.5 mm proud
+         of the surface so that it renders on top. -->
+    <visual name="marker_paint"><origin xyz="0.177 0 0.00025"/><geometry><cylinder radius="0.03" length="0.0005"/></geometry><material name="marker_red"/></visual>
     <inertial><origin xyz="0 0 -0.01"/><mass value="3"/>
       <inertia ixx="0.047" iyy="0.047" izz="0.094" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
@@ -26,11 +29,5 @@
     <origin xyz="0 0 0"/><axis xyz="0 0 1"/>
   </joint>
 
-  <link name="marker">
-    <!-- A painted disk 0.06 m across, 0.5 mm proud of the surface so it renders on top. -->
-    <visual><origin xyz="0 0 0.00025"/><geometry><cylinder radius="0.03" length="0.0005"/></geometry><material name="marker_red"/></visual>
-  </link>
-  <joint name="marker_mount" type="fixed">
-    <parent link="disk"/><child link="marker"/><origin xyz="0.177 0 0"/>
-  </joint>
+  <frame name="marker" link="disk" xyz="0.177 0 0" rpy="0 0 0"/>
 </robot>

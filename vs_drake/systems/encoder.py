@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from vs_drake.validation import check_size
@@ -54,5 +53,6 @@ class Encoder(LeafSystem):
     def _calc_position(self, context, output):
         q = self._state_port.Eval(context)[: self._num_joints]
         if self._resolution > 0:
-            q = self._resolution * np.round(q / self._resolution)
+            r = self._resolution  # scalar arithmetic: cheaper than numpy on 3 values
+            q = [r * round(x / r) for x in q.tolist()]
         output.SetFromVector(q)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.systems.framework import LeafSystem
 
 from vs_drake.validation import check_axis_vector, check_period, check_size
 
@@ -86,23 +86,26 @@ class VelocityPIController(LeafSystem):
 
         self._reference_port = self.DeclareVectorInputPort("velocity_reference", size)
         self._position_port = self.DeclareVectorInputPort("measured_position", size)
-        self._previous_position = self.DeclareDiscreteState(size)
-        self._filtered_velocity = self.DeclareDiscreteState(size)
-        self._integral = self.DeclareDiscreteState(initial_integral)
-        self._force = self.DeclareDiscreteState(size)
-        self._started = self.DeclareDiscreteState(1)
-        self.DeclarePeriodicDiscreteUpdateEvent(self._period_s, 0.0, self._update)
-        self._force_port = self.DeclareVectorOutputPort(
-            "actuator_force",
-            BasicVector(size),
-            self._output_of(self._force),
-            prerequisites_of_calc={self.xd_ticket()},
+        # Memory [p(j−1), v_f(j−1), I(j−1), started] is one state vector, read and written
+        # whole (this runs at 1 kHz and every state access is a Python call); the force and
+        # the velocity estimate are state groups of their own so that Drake, not Python,
+        # copies them to the output ports.
+        self._memory = self.DeclareDiscreteState(
+            np.concatenate([np.zeros(2 * size), initial_integral, [0.0]])
         )
-        self._velocity_port = self.DeclareVectorOutputPort(
-            "estimated_velocity",
-            BasicVector(size),
-            self._output_of(self._filtered_velocity),
-            prerequisites_of_calc={self.xd_ticket()},
+        self._force = self.DeclareDiscreteState(size)
+        self._velocity = self.DeclareDiscreteState(size)
+        self.DeclarePeriodicDiscreteUpdateEvent(self._period_s, 0.0, self._update)
+        self._force_port = self.DeclareStateOutputPort("actuator_force", self._force)
+        self._velocity_port = self.DeclareStateOutputPort("estimated_velocity", self._velocity)
+        self._axis_constants = list(
+            zip(
+                self._kp.tolist(),
+                (self._ki * self._period_s).tolist(),
+                self._force_limit.tolist(),
+                self._filter_pole.tolist(),
+                strict=True,
+            )
         )
 
     @property
@@ -113,29 +116,31 @@ class VelocityPIController(LeafSystem):
     def force_limit_N(self) -> np.ndarray:
         return self._force_limit.copy()
 
-    def _output_of(self, group):
-        return lambda context, output: output.SetFromVector(
-            context.get_discrete_state(group).get_value()
-        )
-
     def _update(self, context, discrete_state):
-        position = self._position_port.Eval(context)
-        started = context.get_discrete_state(self._started).get_value()[0]
-        if started:
-            previous = context.get_discrete_state(self._previous_position).get_value()
-            raw_velocity = (position - previous) / self._period_s
-        else:
-            raw_velocity = np.zeros(self._size)
-        filtered = context.get_discrete_state(self._filtered_velocity).get_value()
-        velocity = self._filter_pole * filtered + (1.0 - self._filter_pole) * raw_velocity
-        error = self._reference_port.Eval(context) - velocity
-        integral = context.get_discrete_state(self._integral).get_value()
-        candidate = integral + self._ki * self._period_s * error
-        unsaturated = self._kp * error + candidate
-        force = np.clip(unsaturated, -self._force_limit, self._force_limit)
-        winding_up = (force != unsaturated) & (np.sign(error) == np.sign(unsaturated))
-        discrete_state.set_value(self._previous_position, position)
-        discrete_state.set_value(self._filtered_velocity, velocity)
-        discrete_state.set_value(self._integral, np.where(winding_up, integral, candidate))
-        discrete_state.set_value(self._force, force)
-        discrete_state.set_value(self._started, [1.0])
+        # Scalar arithmetic over the (three) axes: cheaper than numpy on tiny vectors, and
+        # this runs at 1 kHz.
+        m = self._size
+        state = context.get_discrete_state(self._memory).get_value().tolist()
+        positions = self._position_port.Eval(context).tolist()
+        references = self._reference_port.Eval(context).tolist()
+        inverse_period = 1.0 / self._period_s if state[-1] else 0.0
+        forces, integrals, velocities = [], [], []
+        for i, (kp, ki_ts, limit, pole) in enumerate(self._axis_constants):
+            velocity = (
+                pole * state[m + i] + (1.0 - pole) * (positions[i] - state[i]) * inverse_period
+            )
+            error = references[i] - velocity
+            integral = state[2 * m + i]
+            candidate = integral + ki_ts * error
+            unsaturated = kp * error + candidate
+            force = (
+                limit if unsaturated > limit else -limit if unsaturated < -limit else unsaturated
+            )
+            # Anti-windup by clamping: stop integrating while the error pushes into the limit.
+            winding_up = force != unsaturated and (error > 0) == (unsaturated > 0)
+            forces.append(force)
+            integrals.append(integral if winding_up else candidate)
+            velocities.append(velocity)
+        discrete_state.set_value(self._memory, positions + velocities + integrals + [1.0])
+        discrete_state.set_value(self._force, forces)
+        discrete_state.set_value(self._velocity, velocities)

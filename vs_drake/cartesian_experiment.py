@@ -1,0 +1,156 @@
+"""The Section 6 experiment: the gantry tracking the turntable marker in X and Y.
+
+A hybrid Diagram: a continuous MultibodyPlant (time_step 0, with SceneGraph) under
+two discrete rates — the kinematic loops at T_h (40 ms, 25 fps) and the PI velocity
+loops at T_s = T_h/n (1 ms with n = 40), their instants coinciding exactly::
+
+    "plant" ─ body poses ─► "frames" camera, marker XY ─► "camera" Δx = x_t − x_r
+       │                                                        │
+       │ gantry state ─► "encoders" (quantised q) ─► "tracking_axes" x_r(X, Y)
+       │                          │                             ▼
+       │                          │         kinematic loop (V(z), E(z), controller, K_x, K_y)
+       │                          ▼                             │ ẋ_rCont(k)
+       └◄─ force ── "velocity_controller" PI at T_s ◄── "command_hold" ZOH_Th (X, Y)
+                       ▲                                  + "z_velocity_reference" (Z holds)
+                       └── "turntable_drive" keeps the disk at ω
+
+X and Y each run their own kinematic loop (their own K); Z holds its position (its
+PI on a zero velocity reference integrates the position error; its integral starts
+at the carried weight). Δx is measured geometrically (the marker's position relative
+to the camera's optical centre along world X and Y), delayed d frames.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorConfig
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource, MatrixGain, Multiplexer
+
+from vs_drake.cartesian_robot import GRAVITY_MPS2, add_cartesian_plant
+from vs_drake.kinematic_loop import add_kinematic_loop
+from vs_drake.systems.command_hold import CommandHold
+from vs_drake.systems.encoder import Encoder
+from vs_drake.systems.frame_positions import FramePositions
+from vs_drake.systems.geometric_camera import GeometricCamera
+from vs_drake.systems.velocity_controller import VelocityPIController
+
+__all__ = ["build_cartesian_diagram", "configure_simulator", "CARTESIAN_OUTPUTS"]
+
+# Logged at every t_k, per tracking axis (X, Y).
+CARTESIAN_OUTPUTS = (
+    "target_position",
+    "robot_position",
+    "dx_ref",
+    "velocity_command",
+    "delayed_measurement",
+    "predicted_target_position",
+    "robot_velocity",
+)
+
+
+def build_cartesian_diagram(scenario) -> Diagram:
+    options = scenario.cartesian
+    periods = scenario.periods()
+    builder = DiagramBuilder()
+    hardware = add_cartesian_plant(builder, options)
+    plant = hardware.plant
+
+    x_r0 = scenario.per_axis("x_r0")
+    for joint, position in zip(hardware.joints, [x_r0[0], x_r0[1], 0.0], strict=True):
+        joint.set_default_translation(position)
+
+    gantry_state = plant.get_state_output_port(hardware.gantry)
+    encoders = builder.AddNamedSystem(
+        "encoders", Encoder(num_joints=3, resolution_m=options.encoder_resolution_m)
+    )
+    builder.Connect(gantry_state, encoders.get_input_port())
+    select_xy = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    tracking_axes = builder.AddNamedSystem("tracking_axes", MatrixGain(select_xy))
+    builder.Connect(encoders.get_output_port(), tracking_axes.get_input_port())
+    velocities = builder.AddNamedSystem(
+        "tracking_velocities", MatrixGain(np.hstack([np.zeros((2, 3)), select_xy]))
+    )
+    builder.Connect(gantry_state, velocities.get_input_port())
+
+    frames = builder.AddNamedSystem(
+        "frames",
+        FramePositions(
+            plant=plant, frames={"camera": options.camera_frame, "marker": options.marker_frame}
+        ),
+    )
+    builder.Connect(plant.get_body_poses_output_port(), frames.get_input_port())
+    camera = builder.AddNamedSystem("camera", GeometricCamera(size=2))
+    x_t = frames.GetOutputPort("marker_position")
+    x_r = frames.GetOutputPort("camera_position")
+    builder.Connect(x_t, camera.GetInputPort("target_position"))
+    builder.Connect(x_r, camera.GetInputPort("robot_position"))
+
+    loop = add_kinematic_loop(
+        builder,
+        scenario,
+        measurement=camera.GetOutputPort("measurement"),
+        valid=camera.GetOutputPort("valid"),
+        robot_position=tracking_axes.get_output_port(),
+        true_target_position=x_t,
+    )
+
+    hold = builder.AddNamedSystem("command_hold", CommandHold(period_s=periods.kinematic_s, size=2))
+    builder.Connect(loop.velocity_command, hold.get_input_port())
+    z_reference = builder.AddNamedSystem(
+        "z_velocity_reference", ConstantVectorSource([options.z_velocity_reference_mps])
+    )
+    reference = builder.AddNamedSystem("velocity_reference", Multiplexer([2, 1]))
+    builder.Connect(hold.get_output_port(), reference.get_input_port(0))
+    builder.Connect(z_reference.get_output_port(), reference.get_input_port(1))
+    controller = builder.AddNamedSystem(
+        "velocity_controller",
+        VelocityPIController(
+            period_s=periods.low_level_s,
+            proportional_gain_Ns_per_m=options.proportional_gain_Ns_per_m,
+            integral_gain_N_per_m=options.integral_gain_N_per_m,
+            force_limit_N=hardware.force_limits_N,
+            filter_time_constant_s=options.velocity_filter_time_constant_s,
+            initial_integral_N=[0.0, 0.0, hardware.z_carried_mass_kg * GRAVITY_MPS2],
+            size=3,
+        ),
+    )
+    builder.Connect(reference.get_output_port(), controller.GetInputPort("velocity_reference"))
+    builder.Connect(encoders.get_output_port(), controller.GetInputPort("measured_position"))
+    builder.Connect(
+        controller.GetOutputPort("actuator_force"),
+        plant.get_actuation_input_port(hardware.gantry),
+    )
+
+    exports = {
+        "target_position": x_t,
+        "robot_position": x_r,
+        "dx_ref": loop.dx_ref,
+        "velocity_command": loop.velocity_command,
+        "delayed_measurement": loop.delayed_measurement,
+        "predicted_target_position": loop.predicted_target_position,
+        "robot_velocity": velocities.get_output_port(),
+    }
+    for name in CARTESIAN_OUTPUTS:
+        builder.ExportOutput(exports[name], name)
+    builder.ExportOutput(controller.GetOutputPort("actuator_force"), "actuator_force")
+    builder.ExportOutput(controller.GetOutputPort("estimated_velocity"), "estimated_velocity")
+    diagram = builder.Build()
+    diagram.set_name(f"turntable_experiment_{scenario.scheme}")
+    return diagram
+
+
+def configure_simulator(simulator: Simulator, scenario) -> None:
+    """The integrator of ``scenario.cartesian``: by default RK2 in fixed steps of T_s.
+
+    The force is constant over each T_s, so one RK2 step per period tracks a run
+    integrated at accuracy 1e-12 to about a micrometre (tests/test_cartesian_experiment.py).
+    """
+    options = scenario.cartesian
+    config = SimulatorConfig(
+        integration_scheme=options.integration_scheme,
+        max_step_size=scenario.periods().low_level_s,
+        use_error_control=options.integration_accuracy is not None,
+        accuracy=options.integration_accuracy or 1e-4,
+    )
+    ApplySimulatorConfig(config, simulator)
