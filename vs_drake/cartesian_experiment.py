@@ -22,10 +22,18 @@ to the camera's optical centre along world X and Y), delayed d frames.
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+
 import numpy as np
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorConfig
 from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import ConstantVectorSource, MatrixGain, Multiplexer
+from pydrake.systems.primitives import (
+    ConstantVectorSource,
+    LogVectorOutput,
+    MatrixGain,
+    Multiplexer,
+)
 
 from vs_drake.cartesian_robot import GRAVITY_MPS2, add_cartesian_plant
 from vs_drake.kinematic_loop import add_kinematic_loop
@@ -35,7 +43,13 @@ from vs_drake.systems.frame_positions import FramePositions
 from vs_drake.systems.geometric_camera import GeometricCamera
 from vs_drake.systems.velocity_controller import VelocityPIController
 
-__all__ = ["build_cartesian_diagram", "configure_simulator", "CARTESIAN_OUTPUTS"]
+__all__ = [
+    "build_cartesian_diagram",
+    "configure_simulator",
+    "simulate_velocity_step",
+    "VelocityStep",
+    "CARTESIAN_OUTPUTS",
+]
 
 # Logged at every t_k, per tracking axis (X, Y).
 CARTESIAN_OUTPUTS = (
@@ -61,10 +75,7 @@ def build_cartesian_diagram(scenario) -> Diagram:
         joint.set_default_translation(position)
 
     gantry_state = plant.get_state_output_port(hardware.gantry)
-    encoders = builder.AddNamedSystem(
-        "encoders", Encoder(num_joints=3, resolution_m=options.encoder_resolution_m)
-    )
-    builder.Connect(gantry_state, encoders.get_input_port())
+    encoders = add_encoders(builder, hardware, options)
     select_xy = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
     tracking_axes = builder.AddNamedSystem("tracking_axes", MatrixGain(select_xy))
     builder.Connect(encoders.get_output_port(), tracking_axes.get_input_port())
@@ -103,23 +114,8 @@ def build_cartesian_diagram(scenario) -> Diagram:
     reference = builder.AddNamedSystem("velocity_reference", Multiplexer([2, 1]))
     builder.Connect(hold.get_output_port(), reference.get_input_port(0))
     builder.Connect(z_reference.get_output_port(), reference.get_input_port(1))
-    controller = builder.AddNamedSystem(
-        "velocity_controller",
-        VelocityPIController(
-            period_s=periods.low_level_s,
-            proportional_gain_Ns_per_m=options.proportional_gain_Ns_per_m,
-            integral_gain_N_per_m=options.integral_gain_N_per_m,
-            force_limit_N=hardware.force_limits_N,
-            filter_time_constant_s=options.velocity_filter_time_constant_s,
-            initial_integral_N=[0.0, 0.0, hardware.z_carried_mass_kg * GRAVITY_MPS2],
-            size=3,
-        ),
-    )
-    builder.Connect(reference.get_output_port(), controller.GetInputPort("velocity_reference"))
-    builder.Connect(encoders.get_output_port(), controller.GetInputPort("measured_position"))
-    builder.Connect(
-        controller.GetOutputPort("actuator_force"),
-        plant.get_actuation_input_port(hardware.gantry),
+    controller = add_velocity_loops(
+        builder, hardware, encoders, reference.get_output_port(), options, periods.low_level_s
     )
 
     exports = {
@@ -135,6 +131,8 @@ def build_cartesian_diagram(scenario) -> Diagram:
         builder.ExportOutput(exports[name], name)
     builder.ExportOutput(controller.GetOutputPort("actuator_force"), "actuator_force")
     builder.ExportOutput(controller.GetOutputPort("estimated_velocity"), "estimated_velocity")
+    # For visualisers (Meshcat) and, later, cameras outside this diagram.
+    builder.ExportOutput(hardware.scene_graph.get_query_output_port(), "query_object")
     diagram = builder.Build()
     diagram.set_name(f"turntable_experiment_{scenario.scheme}")
     return diagram
@@ -154,3 +152,91 @@ def configure_simulator(simulator: Simulator, scenario) -> None:
         accuracy=options.integration_accuracy or 1e-4,
     )
     ApplySimulatorConfig(config, simulator)
+
+
+def add_encoders(builder: DiagramBuilder, hardware, options):
+    """The gantry's encoders: quantised joint positions, read by both loops."""
+    encoders = builder.AddNamedSystem(
+        "encoders", Encoder(num_joints=3, resolution_m=options.encoder_resolution_m)
+    )
+    builder.Connect(
+        hardware.plant.get_state_output_port(hardware.gantry), encoders.get_input_port()
+    )
+    return encoders
+
+
+def add_velocity_loops(builder: DiagramBuilder, hardware, encoders, reference, options, period_s):
+    """The PI velocity loops of X, Y, Z at T_s, from ``reference`` (m/s) to the actuators."""
+    controller = builder.AddNamedSystem(
+        "velocity_controller",
+        VelocityPIController(
+            period_s=period_s,
+            proportional_gain_Ns_per_m=options.proportional_gain_Ns_per_m,
+            integral_gain_N_per_m=options.integral_gain_N_per_m,
+            force_limit_N=hardware.force_limits_N,
+            filter_time_constant_s=options.velocity_filter_time_constant_s,
+            initial_integral_N=[0.0, 0.0, hardware.z_carried_mass_kg * GRAVITY_MPS2],
+            size=3,
+        ),
+    )
+    builder.Connect(reference, controller.GetInputPort("velocity_reference"))
+    builder.Connect(encoders.get_output_port(), controller.GetInputPort("measured_position"))
+    builder.Connect(
+        controller.GetOutputPort("actuator_force"),
+        hardware.plant.get_actuation_input_port(hardware.gantry),
+    )
+    return controller
+
+
+@dataclass
+class VelocityStep:
+    """A low-level velocity step response (Fig. 10), sampled every T_s."""
+
+    t: np.ndarray  # s
+    velocity: np.ndarray  # m/s, the axis's true velocity
+    estimated_velocity: np.ndarray  # m/s, M(z) + low-pass: what the PI saw at the last tick
+    force: np.ndarray  # N, the force held since the last tick
+    reference_mps: float
+
+    def settling_time(self, band: float = 0.01) -> float:
+        """First time after which |v − v_ref| stays within band·|v_ref| (99 %: band 0.01)."""
+        outside = np.abs(self.velocity - self.reference_mps) > band * abs(self.reference_mps)
+        if outside[-1]:
+            return math.inf
+        indices = np.flatnonzero(outside)
+        return float(self.t[indices[-1] + 1]) if indices.size else float(self.t[0])
+
+
+def simulate_velocity_step(
+    scenario, *, axis: int, speed_mps: float = 0.7, duration_s: float = 1.0
+) -> VelocityStep:
+    """Steps one gantry axis's velocity reference (0 X, 1 Y, 2 Z) from 0 to speed at t = 0."""
+    if axis not in (0, 1, 2):
+        raise ValueError(f"axis must be 0, 1 or 2, got {axis!r}")
+    options = scenario.cartesian
+    period = scenario.periods().low_level_s
+    builder = DiagramBuilder()
+    hardware = add_cartesian_plant(builder, options)
+    encoders = add_encoders(builder, hardware, options)
+    step = np.zeros(3)
+    step[axis] = speed_mps
+    reference = builder.AddNamedSystem("velocity_reference", ConstantVectorSource(step))
+    controller = add_velocity_loops(
+        builder, hardware, encoders, reference.get_output_port(), options, period
+    )
+    gantry_state = hardware.plant.get_state_output_port(hardware.gantry)
+    state_log = LogVectorOutput(gantry_state, builder, period)
+    estimate_log = LogVectorOutput(controller.GetOutputPort("estimated_velocity"), builder, period)
+    force_log = LogVectorOutput(controller.GetOutputPort("actuator_force"), builder, period)
+    simulator = Simulator(builder.Build())
+    configure_simulator(simulator, scenario)
+    simulator.AdvanceTo(duration_s)
+    context = simulator.get_context()
+    states = state_log.FindLog(context)
+    return VelocityStep(
+        t=states.sample_times().copy(),
+        velocity=states.data()[3 + axis].copy(),
+        estimated_velocity=estimate_log.FindLog(context).data()[axis].copy(),
+        force=force_log.FindLog(context).data()[axis].copy(),
+        reference_mps=speed_mps,
+    )

@@ -49,6 +49,11 @@ def _parser() -> argparse.ArgumentParser:
     simulate.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
     _add_set_option(simulate)
     simulate.add_argument("--csv", metavar="OUT.csv", help="write the samples here")
+    simulate.add_argument(
+        "--meshcat-html",
+        metavar="FILE.html",
+        help="write a self-contained Meshcat replay of the run (robot cartesian_urdf)",
+    )
     simulate.set_defaults(handler=_simulate)
 
     reproduce = commands.add_parser(
@@ -107,9 +112,22 @@ def _simulate(args) -> int:
     scenario = _load(args)
     from vs_drake.simulate import simulate, write_csv
 
-    result = simulate(scenario)
+    meshcat = None
+    if args.meshcat_html:
+        if scenario.robot != "cartesian_urdf":
+            raise UsageError(
+                f"--meshcat-html: robot {scenario.robot!r} has no geometry (use cartesian_urdf)"
+            )
+        from pydrake.geometry import Meshcat
+
+        meshcat = Meshcat()  # serves on localhost only; the replay is written as a file
+    result = simulate(scenario, meshcat=meshcat)
     if args.csv:
         write_csv(result, args.csv)
+    if meshcat is not None:
+        from vs_drake.paper_diagrams import write_text_atomically
+
+        write_text_atomically(Path(args.meshcat_html), meshcat.StaticHtml())
     status = (
         f"diverged at t={result.diverged_at:.6g} s"
         if result.diverged
@@ -139,7 +157,9 @@ def _reproduce(args) -> int:
         print(f"{name}:", file=sys.stderr)
         rows += FIGURES[name].run(out, quick=args.quick)
     write_rows_atomically(
-        out / "summary.csv", SUMMARY_COLUMNS, ([row[c] for c in SUMMARY_COLUMNS] for row in rows)
+        out / "summary.csv",
+        SUMMARY_COLUMNS,
+        ([row.get(c, "") for c in SUMMARY_COLUMNS] for row in rows),
     )
     failed = [r for r in rows if r["reproduced"] != "yes"]
     print(

@@ -67,7 +67,7 @@ class CartesianOptions:
     turntable_drive_gain_Nms_per_rad: float = 2.0  # speed servo b_t: J/b_t = 0.047 s
     initial_marker_angle_rad: float = 0.0
     # Low-level PI velocity loops (X, Y, Z), tuned for Fig. 10's 99 % settling times of a
-    # 0.7 m/s step, 0.33 s (X) and 0.25 s (Y): benchmarks/tune_velocity_loops.py.
+    # 0.7 m/s step, 0.33 s (X) and 0.25 s (Y), 20 % overshoot: tools/tune_velocity_loops.py.
     proportional_gain_Ns_per_m: list[float] = field(default_factory=lambda: [1230.0, 790.0, 375.0])
     integral_gain_N_per_m: list[float] = field(default_factory=lambda: [13700.0, 11300.0, 7000.0])
     velocity_filter_time_constant_s: float = 0.003  # low-pass on M(z)'s estimate, 0 for none

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import DiagramBuilder, EventStatus
+from pydrake.systems.framework import DiagramBuilder, EventStatus, PortDataType
 from pydrake.systems.primitives import LogVectorOutput
 
 from vs_drake.builder import build_diagram
@@ -82,24 +82,31 @@ _SIGNALS = {  # SimulationResult field: diagram output
 
 
 def simulate(
-    scenario: Scenario, *, divergence_limit_m: float = DIVERGENCE_LIMIT_M
+    scenario: Scenario,
+    *,
+    divergence_limit_m: float = DIVERGENCE_LIMIT_M,
+    meshcat=None,
 ) -> SimulationResult:
     """Simulates ``scenario`` from 0 to its t_final with Drake's Simulator.
 
-    Every output of the scenario's diagram is logged at t_k before the discrete
+    Every vector output of the scenario's diagram is logged at t_k before the discrete
     updates of t_k, i.e. the step-k values of the difference equations. A run whose
     robot position leaves ±``divergence_limit_m`` or becomes non-finite stops there
     (Simulator monitor) and keeps the samples so far; ``diverged_at`` says when.
+
+    ``meshcat``: a pydrake Meshcat to record the run into (scenarios with geometry,
+    robot cartesian_urdf); afterwards ``meshcat.StaticHtml()`` is a self-contained replay.
     """
     periods = scenario.periods()
     builder = DiagramBuilder()
     loop = builder.AddNamedSystem("loop", build_diagram(scenario))
+    ports = [loop.get_output_port(i) for i in range(loop.num_output_ports())]
     loggers = {
-        loop.get_output_port(i).get_name(): LogVectorOutput(
-            loop.get_output_port(i), builder, periods.kinematic_s
-        )
-        for i in range(loop.num_output_ports())
+        port.get_name(): LogVectorOutput(port, builder, periods.kinematic_s)
+        for port in ports
+        if port.get_data_type() == PortDataType.kVectorValued
     }
+    visualizer = _add_meshcat(builder, loop, meshcat, periods.kinematic_s) if meshcat else None
     diagram = builder.Build()
     simulator = Simulator(diagram)
     if scenario.robot == "cartesian_urdf":
@@ -125,9 +132,14 @@ def simulate(
     t_end = (periods.num_samples(scenario.t_final) - 1) * periods.kinematic_s
     start = time.perf_counter()
     simulator.Initialize()
+    if visualizer is not None:
+        visualizer.StartRecording(False)
     if not diverged_at:
         simulator.AdvanceTo(t_end)
     wall = time.perf_counter() - start
+    if visualizer is not None:
+        visualizer.StopRecording()
+        visualizer.PublishRecording()
 
     logs = {name: logger.FindLog(root_context) for name, logger in loggers.items()}
     single_axis = scenario.num_axes == 1
@@ -145,6 +157,18 @@ def simulate(
         wall_time_s=wall,
         extras=extras,
         **signals,
+    )
+
+
+def _add_meshcat(builder, loop, meshcat, period_s):
+    if not loop.HasOutputPort("query_object"):
+        raise ValueError("this scenario has no geometry to show (robot cartesian_urdf has)")
+    from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
+
+    meshcat.Delete()
+    params = MeshcatVisualizerParams(publish_period=period_s)
+    return MeshcatVisualizer.AddToBuilder(
+        builder, loop.GetOutputPort("query_object"), meshcat, params
     )
 
 

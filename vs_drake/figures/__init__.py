@@ -1,7 +1,14 @@
 """One module per reproduced paper figure, each with ``run(out_dir, quick=False) -> rows``."""
 
-from vs_drake.figures import fig5, fig6, fig7
+from vs_drake.figures import fig5, fig6, fig7, fig10, fig11, fig12
 
-FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7}
+FIGURES = {
+    "fig5": fig5,
+    "fig6": fig6,
+    "fig7": fig7,
+    "fig10": fig10,
+    "fig11": fig11,
+    "fig12": fig12,
+}
 
 __all__ = ["FIGURES"]

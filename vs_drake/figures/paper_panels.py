@@ -29,7 +29,7 @@ __all__ = ["Claim", "Panel", "run_figure", "SUMMARY_COLUMNS", "ZERO_ERROR_M", "Q
 
 ZERO_ERROR_M = 1e-6  # a steady-state error below this counts as null
 QUICK_T_FINAL_S = 6.0  # run length in quick (smoke-test) mode
-SUMMARY_COLUMNS = (
+SUMMARY_COLUMNS = (  # a row leaves blank the measures that do not apply to its figure
     "figure",
     "panel",
     "scheme",
@@ -37,6 +37,9 @@ SUMMARY_COLUMNS = (
     "verdict",
     "growth_ratio",
     "max_abs_error_last_5s",
+    "rms_error_last_revolution",  # m, turntable figures
+    "saturated_fraction",  # of the last revolution, turntable figures
+    "settling_time_s",  # 99 %, Fig. 10
     "diverged_at",
     "claim",
     "reproduced",
