@@ -29,14 +29,15 @@
   <material name="orange"><color rgba="0.95 0.5 0.1 1"/></material>
 
   <link name="gantry_frame">
-    <!-- Four posts 1.7 m high at the corners of a 2.3 m x 1.4 m rectangle. -->
-    <visual><origin xyz="1.1 0.65 0.25"/><geometry><box size="0.1 0.1 1.7"/></geometry><material name="steel"/></visual>
-    <visual><origin xyz="1.1 -0.65 0.25"/><geometry><box size="0.1 0.1 1.7"/></geometry><material name="steel"/></visual>
-    <visual><origin xyz="-1.1 0.65 0.25"/><geometry><box size="0.1 0.1 1.7"/></geometry><material name="steel"/></visual>
-    <visual><origin xyz="-1.1 -0.65 0.25"/><geometry><box size="0.1 0.1 1.7"/></geometry><material name="steel"/></visual>
-    <!-- Two X rails along the top. -->
-    <visual><origin xyz="0 0.65 1.15"/><geometry><box size="2.3 0.1 0.1"/></geometry><material name="steel"/></visual>
-    <visual><origin xyz="0 -0.65 1.15"/><geometry><box size="2.3 0.1 0.1"/></geometry><material name="steel"/></visual>
+    <!-- Four posts from the floor (z = -0.6) to z = 1.0 and two 0.1 m rails on top: the
+         frame is 1.7 m high overall, 2.3 m long and 1.4 m wide. -->
+    <visual><origin xyz="1.1 0.65 0.2"/><geometry><box size="0.1 0.1 1.6"/></geometry><material name="steel"/></visual>
+    <visual><origin xyz="1.1 -0.65 0.2"/><geometry><box size="0.1 0.1 1.6"/></geometry><material name="steel"/></visual>
+    <visual><origin xyz="-1.1 0.65 0.2"/><geometry><box size="0.1 0.1 1.6"/></geometry><material name="steel"/></visual>
+    <visual><origin xyz="-1.1 -0.65 0.2"/><geometry><box size="0.1 0.1 1.6"/></geometry><material name="steel"/></visual>
+    <!-- Two X rails along the top; the bridge rides on them at z = 1.1. -->
+    <visual><origin xyz="0 0.65 1.05"/><geometry><box size="2.3 0.1 0.1"/></geometry><material name="steel"/></visual>
+    <visual><origin xyz="0 -0.65 1.05"/><geometry><box size="2.3 0.1 0.1"/></geometry><material name="steel"/></visual>
     <inertial><mass value="200"/><inertia ixx="50" iyy="80" izz="100" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
 
