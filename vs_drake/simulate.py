@@ -11,12 +11,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import DiagramBuilder, EventStatus, PortDataType
+from pydrake.systems.analysis import Simulator, SimulatorStatus
+from pydrake.systems.framework import DiagramBuilder, PortDataType
 from pydrake.systems.primitives import LogVectorOutput
 
 from vs_drake.builder import build_diagram
 from vs_drake.scenario import Scenario
+from vs_drake.systems.divergence_guard import DivergenceGuard
 
 __all__ = ["SimulationResult", "simulate", "write_csv", "CSV_COLUMNS", "DIVERGENCE_LIMIT_M"]
 
@@ -91,8 +92,9 @@ def simulate(
 
     Every vector output of the scenario's diagram is logged at t_k before the discrete
     updates of t_k, i.e. the step-k values of the difference equations. A run whose
-    robot position leaves ±``divergence_limit_m`` or becomes non-finite stops there
-    (Simulator monitor) and keeps the samples so far; ``diverged_at`` says when.
+    robot position leaves ±``divergence_limit_m`` or becomes non-finite stops at that
+    kinematic instant (:class:`~vs_drake.systems.divergence_guard.DivergenceGuard`) and
+    keeps the samples so far, that one included; ``diverged_at`` says when.
 
     ``meshcat``: a pydrake Meshcat to record the run into (scenarios with geometry,
     robot cartesian_urdf); afterwards ``meshcat.StaticHtml()`` is a self-contained replay.
@@ -106,6 +108,13 @@ def simulate(
         for port in ports
         if port.get_data_type() == PortDataType.kVectorValued
     }
+    guard = builder.AddNamedSystem(
+        "divergence_guard",
+        DivergenceGuard(
+            period_s=periods.kinematic_s, limit_m=divergence_limit_m, size=scenario.num_axes
+        ),
+    )
+    builder.Connect(loop.GetOutputPort("robot_position"), guard.get_input_port())
     visualizer = _add_meshcat(builder, loop, meshcat, periods.kinematic_s) if meshcat else None
     diagram = builder.Build()
     simulator = Simulator(diagram)
@@ -114,32 +123,18 @@ def simulate(
 
         configure_simulator(simulator, scenario)
     root_context = simulator.get_mutable_context()
-    loop_context = loop.GetMyContextFromRoot(root_context)
-    robot_position = loop.GetOutputPort("robot_position")
-    diverged_at: list[float] = []
-    succeeded = EventStatus.Succeeded()
-    limit = divergence_limit_m
-
-    def monitor(context):
-        # Plain comparisons: NaN fails them, and numpy reductions would cost more than
-        # the rest of a fast step.
-        if all(-limit <= x <= limit for x in robot_position.Eval(loop_context)):
-            return succeeded
-        diverged_at.append(context.get_time())
-        return EventStatus.ReachedTermination(diagram, "diverged")
-
-    simulator.set_monitor(monitor)
     t_end = (periods.num_samples(scenario.t_final) - 1) * periods.kinematic_s
     start = time.perf_counter()
-    simulator.Initialize()
+    status = simulator.Initialize()
     if visualizer is not None:
         visualizer.StartRecording(False)
-    if not diverged_at:
-        simulator.AdvanceTo(t_end)
+    if status.reason() != SimulatorStatus.ReturnReason.kReachedTerminationCondition:
+        status = simulator.AdvanceTo(t_end)
     wall = time.perf_counter() - start
     if visualizer is not None:
         visualizer.StopRecording()
         visualizer.PublishRecording()
+    diverged = status.reason() == SimulatorStatus.ReturnReason.kReachedTerminationCondition
 
     logs = {name: logger.FindLog(root_context) for name, logger in loggers.items()}
     single_axis = scenario.num_axes == 1
@@ -153,7 +148,7 @@ def simulate(
     return SimulationResult(
         scenario=scenario,
         t=logs["robot_position"].sample_times().copy(),
-        diverged_at=diverged_at[0] if diverged_at else None,
+        diverged_at=root_context.get_time() if diverged else None,
         wall_time_s=wall,
         extras=extras,
         **signals,
