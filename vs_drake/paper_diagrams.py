@@ -24,6 +24,8 @@ PAPER_DIAGRAMS = {
     "fig2_proposed_kinematic": ("fig5a", ["scheme=proposed"]),
     "fig1_corke_eq35": ("fig6c", ["scheme=corke"]),
     "fig2_proposed_eq35": ("fig6c", ["scheme=proposed"]),
+    "section6_turntable_proposed": ("fig11", ["scheme=proposed"]),
+    "section6_turntable_corke": ("fig11", ["scheme=corke"]),
 }
 REGENERATE_COMMAND = "vs-drake diagram --paper diagrams"
 
