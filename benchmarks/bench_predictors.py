@@ -14,7 +14,9 @@ For every predictor of ``vs_drake.predictors.PREDICTORS`` (d = 2, one axis) it p
   against ``passthrough`` (x̂_t(k) = x_t(k−d), no state; defined here, not in the
   library): unlike the perfect predictor, which reads only the true target, a real
   predictor makes the loop evaluate the camera delay's outputs, and that cost is
-  the loop's, not the predictor's.
+  the loop's, not the predictor's;
+- the same for the Section 6 turntable run (fig11: two axes, continuous gantry, PI at
+  1 kHz), 10 s simulated, which is what the issue's 10 % budget is about.
 
 The machine may be shared: medians are printed next to the best times.
 
@@ -109,8 +111,9 @@ def simulator_microseconds(name, samples):
     return (time.perf_counter() - start) / samples * 1e6
 
 
-def fig6c_walls(name, repeats):
-    scenario = load_scenario("fig6c", [f"predictor={'perfect' if name == 'passthrough' else name}"])
+def fig6c_walls(name, repeats, scenario_name="fig6c", overrides=()):
+    predictor = "perfect" if name == "passthrough" else name
+    scenario = load_scenario(scenario_name, [f"predictor={predictor}", *overrides])
     vs_drake.builder.make_predictor = (
         _with_passthrough if name == "passthrough" else _make_predictor
     )
@@ -125,6 +128,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--steps", type=int, default=2000)
+    parser.add_argument("--skip-turntable", action="store_true")
     args = parser.parse_args()
 
     names = list(PREDICTORS)
@@ -165,6 +169,17 @@ def main():
         " in sim: µs per sample over the perfect predictor; RTF change vs perfect"
         " (target > -10 %) and vs a predictor that only reads its input"
     )
+    if not args.skip_turntable:
+        turntable = {name: [] for name in ["passthrough", *names]}
+        for _ in range(args.repeats):
+            for name in turntable:
+                turntable[name] += fig6c_walls(name, 1, "fig11", ["t_final=10"])
+        base = statistics.median(turntable["perfect"])
+        print(f"\nfig11 turntable, 10 s simulated, two axes (median of {args.repeats})")
+        print(f"{'predictor':17s} {'wall ms':>9s} {'RTF':>6s} {'vs perfect':>10s}")
+        for name, walls_ in turntable.items():
+            wall = statistics.median(walls_)
+            print(f"{name:17s} {wall * 1e3:9.1f} {10 / wall:6.1f} {(base / wall - 1) * 100:+9.1f}%")
     load = np.loadtxt("/proc/loadavg", usecols=0) if _has_loadavg() else float("nan")
     print(f"load average (1 min) at the end: {load:.2f} on a shared machine")
 
