@@ -221,3 +221,14 @@ def test_noise_enters_only_through_the_camera():
     # The perfect predictor reads the true target: x̂_t = x_t even with a noisy camera.
     np.testing.assert_array_equal(noisy.predicted_target, noisy.x_t)
     assert math.isfinite(noisy.max_abs_error(1.0))
+
+
+def test_a_real_predictor_runs_on_both_turntable_axes_with_seeded_noise():
+    overrides = ["predictor=alpha_beta", "t_final=1", "camera_noise_std=0.0005", "seed=5"]
+    result = simulate(load_scenario("fig11", overrides))
+    again = simulate(load_scenario("fig11", overrides))
+    assert result.predicted_target.shape == result.x_t.shape == (26, 2)
+    np.testing.assert_array_equal(result.predicted_target, again.predicted_target)
+    # Each axis sees its own noise and follows its own coordinate of the marker.
+    assert not np.array_equal(result.prediction_error[:, 0], result.prediction_error[:, 1])
+    assert np.max(np.abs(result.prediction_error)) < 0.05  # m, on a 0.177 m circle
