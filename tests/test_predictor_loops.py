@@ -232,3 +232,15 @@ def test_a_real_predictor_runs_on_both_turntable_axes_with_seeded_noise():
     # Each axis sees its own noise and follows its own coordinate of the marker.
     assert not np.array_equal(result.prediction_error[:, 0], result.prediction_error[:, 1])
     assert np.max(np.abs(result.prediction_error)) < 0.05  # m, on a 0.177 m circle
+
+
+def test_rms_summaries_of_a_run():
+    result = simulate(load_scenario("fig6c", ["predictor=alpha_beta", "target=2*sin(pi/2*t)"]))
+    window = result.t >= result.t[-1] - 5.0 - 1e-9
+    assert window.sum() == 126  # 25 … 30 s at 25 Hz
+    expected = np.sqrt(np.mean(result.prediction_error[window] ** 2))
+    assert result.rms_prediction_error(5.0) == pytest.approx(expected, rel=1e-12)
+    assert result.rms_error(5.0) == pytest.approx(np.sqrt(np.mean(result.error[window] ** 2)))
+    assert 0 < result.rms_error(5.0) <= result.max_abs_error(5.0)
+    diverged = simulate(load_scenario("fig5d", ["scheme=corke", "predictor=kalman_cv"]))
+    assert diverged.diverged and math.isnan(diverged.rms_prediction_error())

@@ -71,10 +71,26 @@ class SimulationResult:
 
     def max_abs_error(self, last_s: float = 5.0) -> float:
         """max |Δx − Δx_Ref| over the last ``last_s`` seconds of the run (nan if diverged)."""
-        if self.diverged or not self.t.size:
+        window = self._last(last_s)
+        return math.nan if window is None else float(np.max(np.abs(self.error[window])))
+
+    def rms_error(self, last_s: float = 5.0) -> float:
+        """RMS of Δx − Δx_Ref over the last ``last_s`` s, all axes pooled (nan if diverged)."""
+        window = self._last(last_s)
+        return math.nan if window is None else float(np.sqrt(np.mean(self.error[window] ** 2)))
+
+    def rms_prediction_error(self, last_s: float = 5.0) -> float:
+        """RMS of x̂_t − x_t over the last ``last_s`` s, all axes pooled (nan if diverged)."""
+        window = self._last(last_s)
+        if window is None:
             return math.nan
-        window = self.t >= self.t[-1] - last_s - 1e-9
-        return float(np.max(np.abs(self.error[window])))
+        return float(np.sqrt(np.mean(self.prediction_error[window] ** 2)))
+
+    def _last(self, last_s: float):
+        """The samples of the last ``last_s`` seconds, or None for a diverged or empty run."""
+        if self.diverged or not self.t.size:
+            return None
+        return self.t >= self.t[-1] - last_s - 1e-9
 
 
 _SIGNALS = {  # SimulationResult field: diagram output
