@@ -8,7 +8,7 @@ For every predictor of ``vs_drake.predictors.PREDICTORS`` (d = 2, one axis) it p
   (best and median of several timing rounds);
 - ``in sim``: µs per sample the predictor adds to a Simulator run of
   source → predictor → logger, over the same run with the perfect predictor;
-- the wall time and real-time factor of a Fig. 6c-like run (proposed scheme, 30 s,
+- the time and real-time factor of a Fig. 6c-like run (proposed scheme, 30 s,
   n = 10, Eq. 35 low level) with that predictor, and its change against the
   perfect predictor (target: every update < 50 µs; RTF lowered by < 10 %), and
   against ``passthrough`` (x̂_t(k) = x_t(k−d), no state; defined here, not in the
@@ -18,7 +18,9 @@ For every predictor of ``vs_drake.predictors.PREDICTORS`` (d = 2, one axis) it p
 - the same for the Section 6 turntable run (fig11: two axes, continuous gantry, PI at
   1 kHz), 10 s simulated, which is what the issue's 10 % budget is about.
 
-The machine may be shared: medians are printed next to the best times.
+All times are CPU time of this process (``time.process_time``), which other users
+of a shared machine disturb far less than wall time; the run times include building
+the diagram. Medians are printed next to the best times.
 
     python benchmarks/bench_predictors.py [--repeats 5] [--steps 2000]
 
@@ -35,7 +37,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
-import vs_drake.builder
+import vs_drake.kinematic_loop
 from vs_drake.predictors import PREDICTORS
 from vs_drake.predictors import make_predictor as _make_predictor
 from vs_drake.scenario import load_scenario
@@ -60,10 +62,9 @@ class PassThroughPredictor(TargetPredictor):
         output.SetFromVector(np.zeros(self.size))
 
 
-def _with_passthrough(name, options, *, period_s, delay_steps):
-    if name == "passthrough":
-        return PassThroughPredictor(period_s=period_s)
-    return _make_predictor(name, options, period_s=period_s, delay_steps=delay_steps)
+def _passthrough(name, options, *, period_s, delay_steps, size=1):
+    """Stands in for make_predictor in the kinematic loop: every predictor a pass-through."""
+    return PassThroughPredictor(period_s=period_s, size=size)
 
 
 def _fixed_context(name):
@@ -87,10 +88,10 @@ def step_microseconds(name, steps, repeats):
     value = Value[object](None)
     rounds = []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = time.process_time()
         for _ in range(steps):
             predictor._calc_step(context, value)  # what the cache entry runs once per sample
-        rounds.append((time.perf_counter() - start) / steps * 1e6)
+        rounds.append((time.process_time() - start) / steps * 1e6)
     return min(rounds), statistics.median(rounds)
 
 
@@ -106,22 +107,27 @@ def simulator_microseconds(name, samples):
     LogVectorOutput(predictor.GetOutputPort("predicted_target_position"), builder, PERIOD)
     simulator = Simulator(builder.Build())
     simulator.Initialize()
-    start = time.perf_counter()
+    start = time.process_time()
     simulator.AdvanceTo(samples * PERIOD)
-    return (time.perf_counter() - start) / samples * 1e6
+    return (time.process_time() - start) / samples * 1e6
 
 
-def fig6c_walls(name, repeats, scenario_name="fig6c", overrides=()):
+def run_cpu_times(name, repeats, scenario_name="fig6c", overrides=()):
     predictor = "perfect" if name == "passthrough" else name
     scenario = load_scenario(scenario_name, [f"predictor={predictor}", *overrides])
-    vs_drake.builder.make_predictor = (
-        _with_passthrough if name == "passthrough" else _make_predictor
+    vs_drake.kinematic_loop.make_predictor = (
+        _passthrough if name == "passthrough" else _make_predictor
     )
     try:
         simulate(scenario)  # warm-up
-        return [simulate(scenario).wall_time_s for _ in range(repeats)]
+        times = []
+        for _ in range(repeats):
+            start = time.process_time()
+            simulate(scenario)
+            times.append(time.process_time() - start)
+        return times
     finally:
-        vs_drake.builder.make_predictor = _make_predictor
+        vs_drake.kinematic_loop.make_predictor = _make_predictor
 
 
 def main():
@@ -133,35 +139,35 @@ def main():
 
     names = list(PREDICTORS)
     sim = {name: [] for name in names}
-    walls = {name: [] for name in ["passthrough", *names]}
+    run_times = {name: [] for name in ["passthrough", *names]}
     for _ in range(args.repeats):  # interleaved, so that load changes hit every predictor
         for name in names:
             sim[name].append(simulator_microseconds(name, args.steps))
-        for name in walls:
-            walls[name] += fig6c_walls(name, 1)
+        for name in run_times:
+            run_times[name] += run_cpu_times(name, 1)
     base_sim = statistics.median(sim["perfect"])
-    base_wall = statistics.median(walls["perfect"])
-    passthrough_wall = statistics.median(walls["passthrough"])
+    base_time = statistics.median(run_times["perfect"])
+    passthrough_time = statistics.median(run_times["passthrough"])
 
     print(f"predictors at T_h = {PERIOD} s, d = {DELAY}, one axis; {args.repeats} rounds")
     print(
         f"{'predictor':17s} {'step µs best/median':>20s} {'in sim µs':>10s}"
-        f" {'fig6c wall ms':>14s} {'RTF':>6s} {'vs perfect':>10s} {'vs passthrough':>14s}"
+        f" {'fig6c CPU ms':>14s} {'RTF':>6s} {'vs perfect':>10s} {'vs passthrough':>14s}"
     )
-    wall = passthrough_wall
+    cpu = passthrough_time
     print(
-        f"{'passthrough':17s} {'-':>20s} {'-':>10s} {wall * 1e3:14.1f} {30 / wall:6.0f}"
-        f" {(base_wall / wall - 1) * 100:+9.1f}% {0:+13.1f}%"
+        f"{'passthrough':17s} {'-':>20s} {'-':>10s} {cpu * 1e3:14.1f} {30 / cpu:6.0f}"
+        f" {(base_time / cpu - 1) * 100:+9.1f}% {0:+13.1f}%"
     )
     for name in names:
         timing = step_microseconds(name, args.steps, args.repeats)
         step = "-" if timing is None else f"{timing[0]:7.1f} / {timing[1]:7.1f}"
         added = statistics.median(sim[name]) - base_sim
-        wall = statistics.median(walls[name])
-        change = (base_wall / wall - 1) * 100
-        own = (passthrough_wall / wall - 1) * 100
+        cpu = statistics.median(run_times[name])
+        change = (base_time / cpu - 1) * 100
+        own = (passthrough_time / cpu - 1) * 100
         print(
-            f"{name:17s} {step:>20s} {added:10.1f} {wall * 1e3:14.1f} {30 / wall:6.0f}"
+            f"{name:17s} {step:>20s} {added:10.1f} {cpu * 1e3:14.1f} {30 / cpu:6.0f}"
             f" {change:+9.1f}% {own:+13.1f}%"
         )
     print(
@@ -173,13 +179,13 @@ def main():
         turntable = {name: [] for name in ["passthrough", *names]}
         for _ in range(args.repeats):
             for name in turntable:
-                turntable[name] += fig6c_walls(name, 1, "fig11", ["t_final=10"])
+                turntable[name] += run_cpu_times(name, 1, "fig11", ["t_final=10"])
         base = statistics.median(turntable["perfect"])
         print(f"\nfig11 turntable, 10 s simulated, two axes (median of {args.repeats})")
-        print(f"{'predictor':17s} {'wall ms':>9s} {'RTF':>6s} {'vs perfect':>10s}")
-        for name, walls_ in turntable.items():
-            wall = statistics.median(walls_)
-            print(f"{name:17s} {wall * 1e3:9.1f} {10 / wall:6.1f} {(base / wall - 1) * 100:+9.1f}%")
+        print(f"{'predictor':17s} {'CPU ms':>9s} {'RTF':>6s} {'vs perfect':>10s}")
+        for name, times_ in turntable.items():
+            cpu = statistics.median(times_)
+            print(f"{name:17s} {cpu * 1e3:9.1f} {10 / cpu:6.1f} {(base / cpu - 1) * 100:+9.1f}%")
     load = np.loadtxt("/proc/loadavg", usecols=0) if _has_loadavg() else float("nan")
     print(f"load average (1 min) at the end: {load:.2f} on a shared machine")
 

@@ -19,7 +19,8 @@ sample time T. The process noise w(k) ~ N(0, Q):
 - **Singer-type jerk model** (Mehrotra and Mahapatra 1997; FKF-NOTES §1): the jerk is a
   first-order Markov process dj/dt = −α j + w, w white with spectral density 2ασ_j²,
   so the jerk's stationary std is σ_j and α = 1/τ_j; F = exp(A T) and
-  Q = ∫₀ᵀ exp(Aτ) G 2ασ_j² Gᵀ exp(Aᵀτ) dτ, both computed exactly by Van Loan's method.
+  Q = ∫₀ᵀ exp(Aτ) G 2ασ_j² Gᵀ exp(Aᵀτ) dτ, both computed by Van Loan's method (one
+  8×8 matrix exponential, to ~1e-15).
 
 The discrete (piecewise-constant) noise models are used for CV and CA rather than the
 continuous white-noise ones of FKF-NOTES §1 because the tracking-index formulas of the
@@ -34,7 +35,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from vs_drake.validation import check_period, check_positive
 
@@ -100,7 +100,7 @@ def singer_jerk_model(
     block[:4, :4] = -drift
     block[:4, 4:] = spectral_density * np.outer(noise_input, noise_input)
     block[4:, 4:] = drift.T
-    exponential = scipy.linalg.expm(block * T)
+    exponential = _expm(block * T)
     transition = exponential[4:, 4:].T
     process_noise = transition @ exponential[:4, 4:]
     process_noise = (process_noise + process_noise.T) / 2  # symmetric to the last bit
@@ -109,6 +109,31 @@ def singer_jerk_model(
             f"jerk_correlation_time_s gives a non-finite model with period_s={T!r}, got {tau!r}"
         )
     return MotionModel("singer_jerk", T, transition, process_noise)
+
+
+def _expm(matrix: np.ndarray) -> np.ndarray:
+    """exp(M) by scaling and squaring a Taylor series, in numpy only.
+
+    scipy.linalg.expm would do, but after one call the next ~0.1 s of predictor updates
+    ran ~40 % slower on our 2-core machine, and not with OPENBLAS_NUM_THREADS=1 (it
+    seems to wake OpenBLAS worker threads that then spin); every scenario load builds
+    the jerk model, so it mattered. An 8×8 matrix needs no LAPACK.
+    Accurate to ~1e-15 relative: the scaled matrix has norm <= 1/2 and the series is
+    cut at 20 terms (remainder < 2^-21/21!).
+    """
+    with np.errstate(over="ignore", invalid="ignore"):  # a non-finite result is reported
+        norm = float(np.max(np.sum(np.abs(matrix), axis=0)))
+        if not math.isfinite(norm):
+            return np.full_like(matrix, math.nan)
+        squarings = max(0, math.ceil(math.log2(norm)) + 1) if norm > 0 else 0
+        scaled = matrix / 2.0**squarings
+        term, total = np.eye(matrix.shape[0]), np.eye(matrix.shape[0])
+        for order in range(1, 21):
+            term = term @ scaled / order
+            total = total + term
+        for _ in range(squarings):
+            total = total @ total
+    return total
 
 
 def propagation(model: MotionModel, steps: int) -> tuple[np.ndarray, np.ndarray]:
