@@ -8,19 +8,20 @@ For every predictor of ``vs_drake.predictors.PREDICTORS`` (d = 2, one axis) it p
   (best and median of several timing rounds);
 - ``in sim``: µs per sample the predictor adds to a Simulator run of
   source → predictor → logger, over the same run with the perfect predictor;
-- the time and real-time factor of a Fig. 6c-like run (proposed scheme, 30 s,
-  n = 10, Eq. 35 low level) with that predictor, and its change against the
-  perfect predictor (target: every update < 50 µs; RTF lowered by < 10 %), and
-  against ``passthrough`` (x̂_t(k) = x_t(k−d), no state; defined here, not in the
-  library): unlike the perfect predictor, which reads only the true target, a real
-  predictor makes the loop evaluate the camera delay's outputs, and that cost is
-  the loop's, not the predictor's;
+- the CPU time and real-time factor of a Fig. 6c-like run (proposed scheme, 30 s,
+  n = 10, Eq. 35 low level) with each predictor, and the RTF's change from the
+  perfect predictor's (targets: every update < 50 µs; RTF lowered by < 10 %). The
+  row ``passthrough`` (x̂_t(k) = x_t(k−d), no state; defined here, not in the
+  library) is the floor of a real predictor: unlike the perfect one, which reads
+  only the true target, it makes the loop evaluate the camera delay's outputs;
 - the same for the Section 6 turntable run (fig11: two axes, continuous gantry, PI at
   1 kHz), 10 s simulated, which is what the issue's 10 % budget is about.
 
 All times are CPU time of this process (``time.process_time``), which other users
 of a shared machine disturb far less than wall time; the run times include building
-the diagram. Medians are printed next to the best times.
+the diagram. The RTF and its change use each predictor's best run; medians are
+printed too. Two identical configurations (perfect vs passthrough) differing by a
+few % shows the noise.
 
     python benchmarks/bench_predictors.py [--repeats 5] [--steps 2000]
 
@@ -146,48 +147,38 @@ def main():
         for name in run_times:
             run_times[name] += run_cpu_times(name, 1)
     base_sim = statistics.median(sim["perfect"])
-    base_time = statistics.median(run_times["perfect"])
-    passthrough_time = statistics.median(run_times["passthrough"])
-
     print(f"predictors at T_h = {PERIOD} s, d = {DELAY}, one axis; {args.repeats} rounds")
-    print(
-        f"{'predictor':17s} {'step µs best/median':>20s} {'in sim µs':>10s}"
-        f" {'fig6c CPU ms':>14s} {'RTF':>6s} {'vs perfect':>10s} {'vs passthrough':>14s}"
-    )
-    cpu = passthrough_time
-    print(
-        f"{'passthrough':17s} {'-':>20s} {'-':>10s} {cpu * 1e3:14.1f} {30 / cpu:6.0f}"
-        f" {(base_time / cpu - 1) * 100:+9.1f}% {0:+13.1f}%"
-    )
+    print(f"{'predictor':17s} {'step µs best/median':>20s} {'in sim µs':>10s}")
     for name in names:
         timing = step_microseconds(name, args.steps, args.repeats)
         step = "-" if timing is None else f"{timing[0]:7.1f} / {timing[1]:7.1f}"
-        added = statistics.median(sim[name]) - base_sim
-        cpu = statistics.median(run_times[name])
-        change = (base_time / cpu - 1) * 100
-        own = (passthrough_time / cpu - 1) * 100
-        print(
-            f"{name:17s} {step:>20s} {added:10.1f} {cpu * 1e3:14.1f} {30 / cpu:6.0f}"
-            f" {change:+9.1f}% {own:+13.1f}%"
-        )
+        print(f"{name:17s} {step:>20s} {statistics.median(sim[name]) - base_sim:10.1f}")
     print(
         "step: the predictor's update (filter update + d-step prediction), target < 50 µs;"
-        " in sim: µs per sample over the perfect predictor; RTF change vs perfect"
-        " (target > -10 %) and vs a predictor that only reads its input"
+        " in sim: median µs per sample over the perfect predictor"
     )
+    _print_runs("fig6c, 30 s simulated, one axis, Eq. (35) low level", run_times, 30.0)
     if not args.skip_turntable:
         turntable = {name: [] for name in ["passthrough", *names]}
         for _ in range(args.repeats):
             for name in turntable:
                 turntable[name] += run_cpu_times(name, 1, "fig11", ["t_final=10"])
-        base = statistics.median(turntable["perfect"])
-        print(f"\nfig11 turntable, 10 s simulated, two axes (median of {args.repeats})")
-        print(f"{'predictor':17s} {'CPU ms':>9s} {'RTF':>6s} {'vs perfect':>10s}")
-        for name, times_ in turntable.items():
-            cpu = statistics.median(times_)
-            print(f"{name:17s} {cpu * 1e3:9.1f} {10 / cpu:6.1f} {(base / cpu - 1) * 100:+9.1f}%")
+        _print_runs("fig11 turntable, 10 s simulated, two axes, PI at 1 kHz", turntable, 10.0)
     load = np.loadtxt("/proc/loadavg", usecols=0) if _has_loadavg() else float("nan")
     print(f"load average (1 min) at the end: {load:.2f} on a shared machine")
+
+
+def _print_runs(title, run_times, simulated_s):
+    """CPU time per run, best and median; RTF and its change from the best run."""
+    best = {name: min(times) for name, times in run_times.items()}
+    print(f"\n{title}: CPU s per run (best / median of {len(run_times['perfect'])})")
+    print(f"{'predictor':17s} {'CPU ms best/median':>20s} {'RTF':>6s} {'vs perfect':>10s}")
+    for name, times in run_times.items():
+        change = (best["perfect"] / best[name] - 1) * 100
+        print(
+            f"{name:17s} {best[name] * 1e3:9.1f} / {statistics.median(times) * 1e3:8.1f}"
+            f" {simulated_s / best[name]:6.0f} {change:+9.1f}%"
+        )
 
 
 def _has_loadavg():
