@@ -24,9 +24,7 @@ Typical use::
     print(result.max_abs_error(5.0))
 """
 
-from vs_drake.builder import build_diagram
-from vs_drake.scenario import Scenario, ScenarioError, load_scenario
-from vs_drake.simulate import SimulationResult, simulate, write_csv
+from importlib import import_module
 
 __all__ = [
     "Scenario",
@@ -38,3 +36,29 @@ __all__ = [
     "write_csv",
 ]
 __version__ = "0.1.0"
+
+# Imported on first use (PEP 562), so that the pydrake-free parts (vs_drake.analysis,
+# vs_drake.low_level_model) can be imported without loading Drake.
+_LAZY = {
+    "Scenario": "vs_drake.scenario",
+    "ScenarioError": "vs_drake.scenario",
+    "load_scenario": "vs_drake.scenario",
+    "SimulationResult": "vs_drake.simulate",
+    "simulate": "vs_drake.simulate",
+    "write_csv": "vs_drake.simulate",
+    "build_diagram": "vs_drake.builder",
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(import_module(_LAZY[name]), name)
+        # Importing vs_drake.simulate binds the *module* to vs_drake.simulate; the
+        # function of the same name must win, as with an eager import.
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'vs_drake' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(list(globals()) + list(_LAZY))

@@ -1,4 +1,4 @@
-"""The ``vs-drake`` command line: simulate, reproduce, diagram, scenarios.
+"""The ``vs-drake`` command line: simulate, analyze, reproduce, diagram, scenarios.
 
 Every error a user can cause (a bad field, a missing file, an unsafe expression)
 prints one line ``vs-drake: error: …`` and exits with status 2, writing nothing.
@@ -7,6 +7,8 @@ prints one line ``vs-drake: error: …`` and exits with status 2, writing nothin
 from __future__ import annotations
 
 import argparse
+import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -51,6 +53,19 @@ def _parser() -> argparse.ArgumentParser:
     simulate.add_argument("--csv", metavar="OUT.csv", help="write the samples here")
     simulate.set_defaults(handler=_simulate)
 
+    analyze = commands.add_parser(
+        "analyze",
+        help="closed-loop poles, stability limit K_max and steady-state errors of a scenario",
+        description="Analyse a scenario's loop as the paper's Section 3 does, from its transfer"
+        " functions (no simulation): closed-loop poles, spectral radius, K_max (the gain"
+        " limit for its d, T_h and n) and the steady-state error classes (final-value"
+        " theorem, Props. 2-4). Saturation is ignored (the analysis is linear).",
+    )
+    analyze.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
+    _add_set_option(analyze)
+    analyze.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    analyze.set_defaults(handler=_analyze)
+
     reproduce = commands.add_parser(
         "reproduce",
         help="reproduce the paper's figures and a summary of its claims",
@@ -59,7 +74,11 @@ def _parser() -> argparse.ArgumentParser:
         " the claim it checks and whether it reproduced).",
     )
     reproduce.add_argument(
-        "figures", nargs="*", default=["all"], metavar="FIGURE", help="fig5 fig6 fig7 or all"
+        "figures",
+        nargs="*",
+        default=["all"],
+        metavar="FIGURE",
+        help="fig5 fig6 fig7 stability or all",
     )
     reproduce.add_argument("--out", default="out", metavar="DIR", help="output folder (./out)")
     reproduce.add_argument("--quick", action="store_true", help="short runs, for smoke tests")
@@ -121,6 +140,60 @@ def _simulate(args) -> int:
         file=sys.stderr,
     )
     return 0
+
+
+def _analyze(args) -> int:
+    scenario = _load(args)
+    from vs_drake.analysis import scenario_report
+
+    report = scenario_report(scenario)
+    if args.json:
+        print(json.dumps(report, indent=2, allow_nan=False))
+    else:
+        print(_analysis_table(report))
+    return 0
+
+
+def _analysis_table(report: dict) -> str:
+    robot = report["robot"]
+    if robot == "transfer_function":
+        robot += f" (T_s = {report['Ts'] * 1e3:.6g} ms, n = {report['n']})"
+    lines = [
+        f"{report['scenario'] or 'scenario'}",
+        f"  scheme {report['scheme']}, robot {robot}, T_h = {report['Th'] * 1e3:.6g} ms,"
+        f" d = {report['d']}, K = {report['K']:.6g} 1/s"
+        + (f", K_d = {report['Kd']:.6g}" if report["scheme"] == "pd" else "")
+        + (f", k_v = {report['kv']:.6g}" if report["kv"] != 1 else ""),
+        "closed-loop poles (z at T_h):",
+    ]
+    for pole in report["poles"]:
+        lines.append(f"  {complex(pole['re'], pole['im']):.6f}   |z| = {pole['abs']:.6f}")
+    verdict = "stable" if report["stable"] else "UNSTABLE"
+    lines.append(f"spectral radius: {report['spectral_radius']:.6f} ({verdict})")
+    if report["k_max"] is None:
+        lines.append("K_max: none (stable for every K > 0)")
+    else:
+        share = report["K"] / report["k_max"] if report["k_max"] > 0 else math.inf
+        lines.append(
+            f"K_max: {report['k_max']:.6g} 1/s (K_max·T_h = {report['k_max_Th']:.6g});"
+            f" K = {share:.4g}·K_max"
+        )
+    lines.append("steady-state error e(∞) for unit inputs (final-value theorem), m:")
+    lines.append(f"  {'input on':10s} {'position':>14s} {'velocity':>14s} {'acceleration':>14s}")
+    for source, label in (("target", "x_t"), ("dx_ref", "Δx_Ref")):
+        cells = [_error_cell(v) for v in report["steady_state_error"][source].values()]
+        lines.append(f"  {label:10s} " + " ".join(f"{c:>14s}" for c in cells))
+    lines.append("  (inputs: unit step, unit ramp t, t²/2; 0 = null error, Props. 2-4)")
+    lines += [f"note: {note}" for note in report["notes"]]
+    return "\n".join(lines)
+
+
+def _error_cell(value) -> str:
+    if value is None:
+        return "n/a (unstable)"
+    if isinstance(value, str):
+        return value
+    return "0" if value == 0 else f"{value:.6g}"
 
 
 def _reproduce(args) -> int:

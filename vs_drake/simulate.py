@@ -65,6 +65,20 @@ class SimulationResult:
         window = self.t >= self.t[-1] - last_s - 1e-9
         return float(np.max(np.abs(self.error[window])))
 
+    def error_amplitude(self, omega_rad_s: float, last_s: float) -> float:
+        """Amplitude of the error's sinusoid at ω over the last ``last_s`` seconds (m).
+
+        Least-squares fit of a·sin(ωt) + b·cos(ωt) to Δx − Δx_Ref on those samples,
+        √(a² + b²): the steady-state amplitude once the transient has died out.
+        """
+        if self.diverged or not self.t.size:
+            return math.nan
+        window = self.t >= self.t[-1] - last_s - 1e-9
+        t = self.t[window]
+        basis = np.column_stack([np.sin(omega_rad_s * t), np.cos(omega_rad_s * t)])
+        (a, b), *_ = np.linalg.lstsq(basis, self.error[window], rcond=None)
+        return float(math.hypot(a, b))
+
 
 def simulate(
     scenario: Scenario, *, divergence_limit_m: float = DIVERGENCE_LIMIT_M

@@ -25,7 +25,16 @@ from vs_drake.scenario import load_scenario  # noqa: E402
 from vs_drake.simulate import SimulationResult, simulate  # noqa: E402
 from vs_drake.simulated_stability import assess_stability  # noqa: E402
 
-__all__ = ["Claim", "Panel", "run_figure", "SUMMARY_COLUMNS", "ZERO_ERROR_M", "QUICK_T_FINAL_S"]
+__all__ = [
+    "Claim",
+    "Panel",
+    "run_figure",
+    "save_figure",
+    "SUMMARY_COLUMNS",
+    "ZERO_ERROR_M",
+    "QUICK_T_FINAL_S",
+    "LINE_STYLES",
+]
 
 ZERO_ERROR_M = 1e-6  # a steady-state error below this counts as null
 QUICK_T_FINAL_S = 6.0  # run length in quick (smoke-test) mode
@@ -151,6 +160,11 @@ def _plot(figure: str, runs, path: Path, *, title: str) -> None:
             axis.grid(True, linewidth=0.3)
     axes[0][0].legend(fontsize=7, loc="best")
     fig.suptitle(title or figure, fontsize=10)
+    save_figure(fig, path)
+
+
+def save_figure(fig, path: Path) -> None:
+    """Writes ``fig`` to a temporary PNG beside ``path``, renamed over it when complete."""
     fig.tight_layout()
     temporary = path.with_name(f".{path.name}.tmp.png")
     fig.savefig(temporary, dpi=110)
