@@ -1,12 +1,14 @@
 """The vs-drake command line, run as a user would (a subprocess) and in-process."""
 
 import csv
+import json
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 
+from vs_drake.analysis import k_max
 from vs_drake.cli import main
 from vs_drake.scenario import load_scenario
 from vs_drake.simulate import CSV_COLUMNS, simulate
@@ -25,7 +27,7 @@ def run_cli(*args, cwd=None):
 def test_help_lists_the_commands():
     completed = run_cli("--help")
     assert completed.returncode == 0
-    for command in ("simulate", "reproduce", "diagram", "scenarios"):
+    for command in ("simulate", "analyze", "reproduce", "diagram", "scenarios"):
         assert command in completed.stdout
 
 
@@ -70,6 +72,8 @@ def test_simulate_reports_divergence_and_keeps_the_rows(tmp_path):
         (["simulate", "missing.yaml"], "no such file or packaged scenario 'missing.yaml'"),
         (["reproduce", "fig99"], "figure: unknown 'fig99'"),
         (["diagram", "fig6c"], "give --dot FILE"),
+        (["analyze", "--set", "d=-1"], "d: must be an integer in [0, 10000], got -1"),
+        (["analyze", "nope.yaml", "--json"], "no such file or packaged scenario 'nope.yaml'"),
     ],
 )
 def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, args, message):
@@ -87,6 +91,27 @@ def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, args, message):
 def test_bad_input_in_process_returns_2(capsys):
     assert main(["simulate", "--set", "kv=0"]) == 2
     assert "kv: must be non-zero" in capsys.readouterr().err
+
+
+def test_analyze_prints_poles_limit_and_error_classes(capsys):
+    assert main(["analyze", "fig5c", "--set", "scheme=corke", "--set", "K=10"]) == 0
+    text = capsys.readouterr().out
+    assert "K_max: 15.4508 1/s (K_max·T_h = 0.618034)" in text  # Fig. 5c
+    assert "spectral radius: " in text and "(stable)" in text
+    assert text.count("|z| = ") == 3  # z³ − z² + K T_h: three poles
+    lines = {line.split()[0]: line.split()[1:] for line in text.splitlines() if line.strip()}
+    assert lines["x_t"] == ["0", "0", "0.012"]  # T_h (d + 1)/K per m/s² (Prop. 3)
+
+
+def test_analyze_json_is_the_library_report():
+    completed = run_cli("analyze", "fig6b", "--set", "scheme=corke", "--json")
+    assert completed.returncode == 0, completed.stderr
+    report = json.loads(completed.stdout)
+    limit = k_max("corke", Th=0.04, d=2, n=2, robot="transfer_function")
+    assert report["k_max"] == pytest.approx(limit, rel=1e-12)
+    assert report["stable"] is False and report["spectral_radius"] > 1  # Fig. 6b: Corke unstable
+    assert len(report["poles"]) == 5
+    assert report["steady_state_error"]["target"]["velocity"] is None  # unstable: no e(∞)
 
 
 def test_diagram_writes_dot(tmp_path):

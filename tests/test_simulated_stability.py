@@ -2,8 +2,13 @@ import math
 
 import pytest
 
+from vs_drake.analysis import k_max
 from vs_drake.scenario import load_scenario
-from vs_drake.simulated_stability import assess_stability
+from vs_drake.simulated_stability import (
+    assess_stability,
+    free_response_grows,
+    simulated_gain_limit,
+)
 
 
 def test_free_response_decays_for_a_stable_loop():
@@ -28,3 +33,48 @@ def test_divergence_is_unstable_with_its_time():
 def test_slow_growth_is_unstable():
     result = assess_stability(load_scenario("fig6b", ["scheme=corke"]))  # Fig. 6b
     assert result.verdict == "unstable" and result.diverged_at is None and result.growth_ratio > 2
+
+
+# -- the gain limit, simulated against the analysis -------------------------------------
+LIMIT_POINTS = [
+    # scheme, robot, d, n, Kd: the discrete kinematic framework and Eq. (35)
+    ("corke", "integrator", 2, 1, 0.0),  # K·T_h = 0.618 (Fig. 5c)
+    ("proposed", "integrator", 2, 1, 0.0),  # K·T_h = 2 (Eq. 32)
+    ("corke", "integrator", 7, 1, 0.0),
+    ("proposed", "transfer_function", 2, 10, 0.0),
+    ("corke", "transfer_function", 2, 2, 0.0),
+    ("pd", "transfer_function", 1, 3, 0.3),
+]
+
+
+@pytest.mark.parametrize("scheme,robot,d,n,Kd", LIMIT_POINTS)
+def test_analytic_k_max_separates_decaying_from_growing_simulations(scheme, robot, d, n, Kd):
+    """0.5 % below vs_drake.analysis.k_max the Drake loop's free response decays, above it grows."""
+    overrides = [f"scheme={scheme}", f"robot={robot}", f"d={d}", f"n={n}", f"Kd={Kd}"]
+    scenario = load_scenario(None, overrides)
+    limit = k_max(scheme, Th=0.04, d=d, n=n, robot=robot, Kd=Kd)
+    assert not free_response_grows(scenario, 0.995 * limit, samples=1000)
+    assert free_response_grows(scenario, 1.005 * limit, samples=1000)
+
+
+def test_bisection_from_an_arbitrary_guess_finds_corkes_limit():
+    scenario = load_scenario("fig5a", ["scheme=corke"])
+    limit = simulated_gain_limit(scenario, k_guess=40.0, rel_tol=4e-3, samples=1000)
+    assert limit.low < limit.high <= limit.low * 1.004
+    assert limit.low * 0.04 <= 2 * math.sin(math.pi / 10) <= limit.high * 0.04  # 0.618
+    assert limit.runs < 20
+
+
+@pytest.mark.parametrize(
+    "arguments,message",
+    [
+        (dict(k_guess=0.0), "k_guess must be a finite number > 0"),
+        (dict(k_guess=1.0, bracket_factor=1.0), "bracket_factor must be > 1"),
+        (dict(k_guess=1.0, rel_tol=0.0), "rel_tol must be > 0"),
+    ],
+)
+def test_bad_bisection_arguments_are_rejected(arguments, message):
+    with pytest.raises(ValueError, match=message):
+        simulated_gain_limit(load_scenario("fig5a"), **arguments)
+    with pytest.raises(ValueError, match="samples must be >= 8, got 4"):
+        free_response_grows(load_scenario("fig5a"), 1.0, samples=4)

@@ -6,12 +6,9 @@ from pydrake.systems.primitives import LogVectorOutput
 
 from vs_drake.systems.expression_source import ExpressionSource
 from vs_drake.systems.robot_models import (
-    EQ35_DENOMINATOR,
-    EQ35_NUMERATOR,
     make_continuous_integrator_robot,
     make_integrator_robot,
     make_transfer_function_robot,
-    position_realization,
 )
 from vs_drake.timing import commensurate_periods
 
@@ -55,22 +52,6 @@ def test_default_context_is_at_rest_at_the_initial_position(kind):
     robot.GetInputPort("velocity_command").FixValue(context, [3.0])
     assert robot.GetOutputPort("position").Eval(context)[0] == 0.75
     assert robot.GetOutputPort("held_command").Eval(context)[0] == 0.0  # commands before t=0
-
-
-def test_realization_has_the_transfer_function_of_eq_35():
-    Ts = 0.004
-    a, b, c = position_realization(Ts, EQ35_NUMERATOR, EQ35_DENOMINATOR)
-    for z in (1.7, -0.3 + 0.8j, 2.0j, 0.95 + 0.1j):
-        realized = (c @ np.linalg.solve(z * np.eye(a.shape[0]) - a, b))[0, 0]
-        by_hand = Ts * (0.125 * z + 0.1057) / ((z - 1) * (z**2 - 1.3758 * z + 0.6065))
-        assert realized == pytest.approx(by_hand, rel=1e-12)
-
-
-def test_realization_of_a_biproper_velocity_response():
-    a, b, c = position_realization(0.5, [2.0, 1.0], [1.0, 0.5])
-    z = 1.3 + 0.2j
-    realized = (c @ np.linalg.solve(z * np.eye(a.shape[0]) - a, b))[0, 0]
-    assert realized == pytest.approx(0.5 * (2 * z + 1) / ((z - 1) * (z + 0.5)), rel=1e-12)
 
 
 def _simulate_ramp_command(robot, period, steps):
