@@ -118,7 +118,7 @@ def test_table_equals_the_scalar_function():
                 scalar = k_max(
                     scheme, Th=TH, d=int(d_value), n=int(n_value), robot="transfer_function", Kd=0.2
                 )
-                assert table[i, j] == scalar
+                assert table[i, j] == pytest.approx(scalar, rel=1e-12)
 
 
 def test_fig6_verdicts_at_the_gain_of_eq_33():

@@ -141,13 +141,24 @@ class LoopSpec:
         carries the target) are divided out. P1/P0 is the loop gain at K = 1.
         """
         num_r, den_r = self._robot
+        p0, p1 = self.characteristic_rows(num_r[None, :], den_r[None, :])
+        return p0[0], p1[0]
+
+    def characteristic_rows(self, num_r: np.ndarray, den_r: np.ndarray):
+        """:meth:`characteristic` for many robots at once: R(z) = num_r/den_r row by row.
+
+        Rows of (B, m + 1) arrays in, (B, L) arrays out; the powers of z divided out
+        are those common to every row (a K_max table: one d, many n).
+        """
         _, _, loop = self._controller()
-        p0 = poly_add(
-            np.convolve(den_r, z_power(self.d + 1, self.Th)), np.convolve(num_r, loop.constant)
-        )
-        p1 = np.convolve(num_r, loop.gain)
-        p0, p1 = strip_common_z(*_same_length(p0, p1))
-        return _same_length(np.trim_zeros(p0, "f"), p1)
+        p0 = _convolve_rows(den_r, z_power(self.d + 1, self.Th))
+        p0 = _add_rows(p0, _convolve_rows(num_r, loop.constant))
+        p1 = _convolve_rows(num_r, loop.gain)
+        p0, p1 = _add_rows(p0, 0 * p1), _add_rows(p1, 0 * p0)  # same width
+        nonzero = np.flatnonzero(np.any(p0 != 0, axis=0) | np.any(p1 != 0, axis=0))
+        end = nonzero[-1] + 1  # strip the columns of z^0, z^1, … that are zero in every row
+        lead = np.flatnonzero(np.any(p0 != 0, axis=0))[0]
+        return p0[:, lead:end], p1[:, lead:end]
 
     def poles(self, K: float) -> np.ndarray:
         """Roots of P0 + K·P1, by decreasing modulus (then angle)."""
@@ -188,6 +199,23 @@ class LoopSpec:
 def _robot_polynomials(robot, Th, n, numerator, denominator):
     """R(z) at T_h, cached: a K_max table reuses one resampled robot for every d."""
     return robot_polynomials(robot, Th=Th, n=n, numerator=numerator, denominator=denominator)
+
+
+def _convolve_rows(rows: np.ndarray, kernel: np.ndarray) -> np.ndarray:
+    """Each row convolved with ``kernel`` (exact: only its non-zero taps are used)."""
+    rows, kernel = np.atleast_2d(rows), np.asarray(kernel, dtype=float)
+    out = np.zeros((rows.shape[0], rows.shape[1] + kernel.size - 1))
+    for shift in np.flatnonzero(kernel):
+        out[:, shift : shift + rows.shape[1]] += kernel[shift] * rows
+    return out
+
+
+def _add_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a + b, the narrower padded on the left (higher powers)."""
+    width = max(a.shape[1], b.shape[1])
+    return np.pad(a, ((0, 0), (width - a.shape[1], 0))) + np.pad(
+        b, ((0, 0), (width - b.shape[1], 0))
+    )
 
 
 def _lowest_terms(num, den) -> tuple[np.ndarray, np.ndarray]:

@@ -115,66 +115,99 @@ def k_max_table(
     """:func:`k_max` for every (d, n) of ``np.broadcast(d, n)``, as an array of that shape.
 
     E.g. ``k_max_table("corke", Th=0.04, d=np.arange(16)[:, None], n=np.arange(1, 201),
-    robot="transfer_function")`` is a 16 × 200 table.
+    robot="transfer_function")`` is a 16 × 200 table. One batch per delay: the robots
+    R(z) of every n, then the crossings and the spectral radii of all of them at once.
     """
     d_grid, n_grid = np.broadcast_arrays(np.asarray(d), np.asarray(n))
-    characteristics = [
-        LoopSpec(
-            scheme, Th, d_value, n_value, robot, numerator, denominator, Kd, kv
-        ).characteristic()
-        for d_value, n_value in zip(d_grid.ravel().tolist(), n_grid.ravel().tolist(), strict=True)
-    ]
-    return k_max_of_polynomials(characteristics).reshape(d_grid.shape)
+    d_values, n_values = d_grid.ravel().tolist(), n_grid.ravel().tolist()
+    result = np.empty(len(d_values))
+
+    def spec(d_value, n_value):
+        return LoopSpec(scheme, Th, d_value, n_value, robot, numerator, denominator, Kd, kv)
+
+    robots = {n_value: spec(0, n_value).robot_polynomials for n_value in dict.fromkeys(n_values)}
+    for d_value in dict.fromkeys(d_values):
+        indices = [i for i, value in enumerate(d_values) if value == d_value]
+        rows = [robots[n_values[i]] for i in indices]
+        p0, p1 = spec(d_value, n_values[indices[0]]).characteristic_rows(
+            np.stack([num for num, _ in rows]), np.stack([den for _, den in rows])
+        )
+        result[indices] = _k_max_batch(p0, p1)
+    return result.reshape(d_grid.shape)
 
 
-# -- the batched core -------------------------------------------------------------------
+# -- the batched core: rows of polynomials of one length ---------------------------------
 def k_max_of_polynomials(characteristics) -> np.ndarray:
     """K_max of each (P0, P1) pair (highest power first, same length), as an array."""
-    p0s = [np.asarray(p0, dtype=float) for p0, _ in characteristics]
-    p1s = [np.asarray(p1, dtype=float) for _, p1 in characteristics]
-    gains = crossing_gains(p0s, p1s)
-    first = np.array([g[0] if g.size else math.inf for g in gains])
-    scale = np.array([_gain_scale(p0, p1) for p0, p1 in zip(p0s, p1s, strict=True)])
-    probe = np.where(np.isfinite(first), first / 2, scale)
-    radius = _spectral_radii(p0s, p1s, probe)
-    return np.where(radius < 1.0, first, 0.0)
-
-
-def crossing_gains(p0s, p1s) -> list[np.ndarray]:
-    """For each pair, the sorted gains K > 0 at which a root of P0 + K·P1 is on |z| = 1."""
-    series = [_sine_series(p0, p1) for p0, p1 in zip(p0s, p1s, strict=True)]
-    angles = _roots_in_unit_interval(series)
-    result = []
-    for p0, p1, theta in zip(p0s, p1s, angles, strict=True):
-        theta = np.concatenate([theta, [math.pi]])
-        z = np.exp(1j * theta)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            gain = -np.polyval(p0, z) / np.polyval(p1, z)
-        floor = 1e-12 * _gain_scale(p0, p1)
-        real = np.isfinite(gain) & (np.abs(gain.imag) <= _REAL_GAIN_RTOL * np.abs(gain))
-        real &= gain.real > floor
-        result.append(np.unique(gain.real[real]))
+    result = np.empty(len(characteristics))
+    by_length: dict[int, list[int]] = {}
+    for index, (p0, _) in enumerate(characteristics):
+        by_length.setdefault(np.size(p0), []).append(index)
+    for indices in by_length.values():
+        p0 = np.stack([np.asarray(characteristics[i][0], dtype=float) for i in indices])
+        p1 = np.stack([np.asarray(characteristics[i][1], dtype=float) for i in indices])
+        result[indices] = _k_max_batch(p0, p1)
     return result
 
 
-def _gain_scale(p0, p1) -> float:
-    """A typical size of K: max|P0 coefficient| / max|P1 coefficient|."""
-    top = float(np.max(np.abs(p1)))
-    return float(np.max(np.abs(p0))) / top if top > 0 else 1.0
+def crossing_gains(p0, p1) -> np.ndarray:
+    """The sorted gains K > 0 at which a root of P0 + K·P1 lies on |z| = 1."""
+    gains = _crossing_gains(
+        np.atleast_2d(np.asarray(p0, float)), np.atleast_2d(np.asarray(p1, float))
+    )
+    return np.unique(gains[np.isfinite(gains)])
 
 
-def _sine_series(p0, p1) -> np.ndarray:
-    """Chebyshev-T coefficients of S(x), Im(P0 conj P1)(θ) = sin θ · S(cos θ)."""
-    a, b = p0[::-1], p1[::-1]  # ascending powers
-    length = max(a.size, b.size)
-    a, b = np.pad(a, (0, length - a.size)), np.pad(b, (0, length - b.size))
-    correlation = np.correlate(a, b, mode="full")  # index length−1+m: Σ_i a_i b_(i−m)
-    middle = length - 1
-    # Im(P0 conj P1) = Σ_{m>=1} g_m sin(mθ), g_m = c_m − c_(−m)
-    g = correlation[middle + 1 :] - correlation[middle - 1 :: -1][: length - 1]
-    if g.size == 0:
-        return np.zeros(0)
-    return _sine_to_chebyshev_t(g.size) @ g
+def _k_max_batch(p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
+    gains = _crossing_gains(p0, p1)
+    first = np.min(np.where(np.isfinite(gains), gains, np.inf), axis=1)
+    probe = np.where(np.isfinite(first), first / 2, _gain_scale(p0, p1))
+    radius = _spectral_radii(p0 + probe[:, None] * p1)
+    return np.where(radius < 1.0, first, 0.0)
+
+
+def _gain_scale(p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
+    """A typical size of K per row: max|P0 coefficient| / max|P1 coefficient|."""
+    top = np.max(np.abs(p1), axis=1)
+    return np.max(np.abs(p0), axis=1) / np.where(top > 0, top, 1.0)
+
+
+def _crossing_gains(p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
+    """(B, M) gains K > 0 with a root of P0 + K·P1 on |z| = 1 (nan where a slot is unused)."""
+    theta = np.concatenate(
+        [_crossing_angles(_sine_series(p0, p1)), np.full((p0.shape[0], 1), math.pi)], axis=1
+    )
+    z = np.exp(1j * np.nan_to_num(theta))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gain = -_polyval_rows(p0, z) / _polyval_rows(p1, z)
+    floor = 1e-12 * _gain_scale(p0, p1)[:, None]
+    real = np.isfinite(gain) & (np.abs(gain.imag) <= _REAL_GAIN_RTOL * np.abs(gain))
+    real &= (gain.real > floor) & ~np.isnan(theta)
+    return np.where(real, gain.real, np.nan)
+
+
+def _polyval_rows(p: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Row i of p evaluated at every entry of row i of z (Horner)."""
+    value = np.zeros(z.shape, dtype=complex)
+    for column in range(p.shape[1]):
+        value = value * z + p[:, column, None]
+    return value
+
+
+def _sine_series(p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
+    """(B, L−1) Chebyshev-T coefficients of S(x): Im(P0 conj P1)(θ) = sin θ · S(cos θ)."""
+    a, b = p0[:, ::-1], p1[:, ::-1]  # ascending powers
+    length = a.shape[1]
+    products = a[:, :, None] * b[:, None, :]  # [i, j] = a_i b_j, frequency i − j
+    # Im(P0 conj P1) = Σ_{m>=1} g_m sin(mθ), g_m = Σ_{i−j=m} a_i b_j − Σ_{i−j=−m} a_i b_j
+    g = np.stack(
+        [
+            np.diagonal(products, -m, 1, 2).sum(-1) - np.diagonal(products, m, 1, 2).sum(-1)
+            for m in range(1, length)
+        ],
+        axis=1,
+    )
+    return g @ _sine_to_chebyshev_t(length - 1).T
 
 
 _CONVERSIONS: dict[int, np.ndarray] = {}
@@ -191,18 +224,24 @@ def _sine_to_chebyshev_t(size: int) -> np.ndarray:
     return _CONVERSIONS[size]
 
 
-def _roots_in_unit_interval(series) -> list[np.ndarray]:
-    """θ = arccos x for the real roots x ∈ [−1, 1] of each Chebyshev series."""
-    trimmed = []
-    for s in series:
-        top = float(np.max(np.abs(s))) if s.size else 0.0
-        keep = np.flatnonzero(np.abs(s) > _TRIM_RTOL * top) if top > 0 else np.zeros(0, int)
-        trimmed.append(s[: keep[-1] + 1] if keep.size else np.zeros(0))
-    roots = _batched_eigenvalues(trimmed, _colleague_matrices)
-    angles = []
-    for x in roots:
-        real = x[(np.abs(x.imag) <= _REAL_ROOT_ATOL) & (np.abs(x.real) <= 1 + 1e-9)].real
-        angles.append(np.arccos(np.clip(real, -1.0, 1.0)))
+def _crossing_angles(series: np.ndarray) -> np.ndarray:
+    """(B, L−2) θ = arccos x of the real roots x ∈ [−1, 1] of each row's series (nan: none)."""
+    rows, width = series.shape
+    angles = np.full((rows, max(width - 1, 0)), np.nan)
+    top = np.max(np.abs(series), axis=1, keepdims=True) if width else np.zeros((rows, 1))
+    significant = np.abs(series) > _TRIM_RTOL * top
+    degree = np.where(
+        significant.any(axis=1), width - 1 - np.argmax(significant[:, ::-1], axis=1), 0
+    )
+    for value in np.unique(degree):
+        if value < 1:
+            continue
+        members = np.flatnonzero(degree == value)
+        x = np.linalg.eigvals(_colleague_matrices(series[members, : value + 1]))
+        real = (np.abs(x.imag) <= _REAL_ROOT_ATOL) & (np.abs(x.real) <= 1 + 1e-9)
+        angles[members[:, None], np.arange(value)] = np.where(
+            real, np.arccos(np.clip(x.real, -1.0, 1.0)), np.nan
+        )
     return angles
 
 
@@ -224,34 +263,13 @@ def _colleague_matrices(c: np.ndarray) -> np.ndarray:
     return matrix
 
 
-def _companion_matrices(p: np.ndarray) -> np.ndarray:
-    """Batched companion matrices of polynomials p (B, N+1), highest power first."""
+def _spectral_radii(p: np.ndarray) -> np.ndarray:
+    """max |root| of each row (highest power first, leading coefficient non-zero)."""
     size = p.shape[1] - 1
-    matrix = np.zeros((p.shape[0], size, size))
-    matrix[:, 0, :] = -p[:, 1:] / p[:, :1]
+    if size < 1:
+        return np.zeros(p.shape[0])
+    companion = np.zeros((p.shape[0], size, size))
+    companion[:, 0, :] = -p[:, 1:] / p[:, :1]
     index = np.arange(size - 1)
-    matrix[:, index + 1, index] = 1.0
-    return matrix
-
-
-def _batched_eigenvalues(coefficients, build) -> list[np.ndarray]:
-    """Roots of each coefficient array (any lengths), one batched eig per length."""
-    result: list[np.ndarray] = [np.zeros(0, complex)] * len(coefficients)
-    by_length: dict[int, list[int]] = {}
-    for index, c in enumerate(coefficients):
-        if c.size > 1:
-            by_length.setdefault(c.size, []).append(index)
-    for indices in by_length.values():
-        stacked = np.stack([coefficients[i] for i in indices])
-        values = np.linalg.eigvals(build(stacked))
-        for row, index in enumerate(indices):
-            result[index] = values[row]
-    return result
-
-
-def _spectral_radii(p0s, p1s, gains) -> np.ndarray:
-    polynomials = []
-    for p0, p1, K in zip(p0s, p1s, gains, strict=True):
-        polynomials.append(np.trim_zeros(p0 + K * p1, "f"))
-    roots = _batched_eigenvalues(polynomials, _companion_matrices)
-    return np.array([float(np.max(np.abs(r))) if r.size else 0.0 for r in roots])
+    companion[:, index + 1, index] = 1.0
+    return np.max(np.abs(np.linalg.eigvals(companion)), axis=1)
