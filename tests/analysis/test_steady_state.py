@@ -8,7 +8,9 @@ import pytest
 from vs_drake.analysis import (
     loop_spec_from_scenario,
     sinusoid_error_amplitude,
+    sinusoid_error_amplitude_of,
     steady_state_errors,
+    steady_state_errors_of,
 )
 from vs_drake.scenario import load_scenario
 from vs_drake.simulate import SimulationResult, simulate
@@ -70,10 +72,7 @@ def test_unstable_loop_has_no_steady_state():
 def test_final_value_theorem_matches_simulated_ramps(panel, scheme):
     """x_t = 2t and Δx_Ref = t (Fig. 7a) or 0 (Fig. 6c): e(∞) = 2 e_vel^x_t + e_vel^Δx_Ref."""
     scenario = load_scenario(panel, [f"scheme={scheme}"])
-    spec = loop_spec_from_scenario(scenario)
-    errors = steady_state_errors(
-        scheme, K=scenario.K[0], Th=spec.Th, d=spec.d, n=spec.n, robot=spec.robot
-    )
+    errors = steady_state_errors_of(loop_spec_from_scenario(scenario), scenario.K[0])
     reference_slope = 1.0 if panel == "fig7a" else 0.0
     expected = 2.0 * errors.target["velocity"] + reference_slope * errors.dx_ref["velocity"]
     result = simulate(scenario)
@@ -84,16 +83,11 @@ def test_final_value_theorem_matches_simulated_ramps(panel, scheme):
 @pytest.mark.parametrize("scheme", ["proposed", "corke", "corke_predictive", "pd"])
 def test_sinusoid_error_amplitude_matches_simulation_within_1_percent(panel, scheme):
     scenario = load_scenario(panel, [f"scheme={scheme}"])
-    spec = loop_spec_from_scenario(scenario)
-    analytic = sinusoid_error_amplitude(
-        scheme,
-        K=scenario.K[0],
+    analytic = sinusoid_error_amplitude_of(
+        loop_spec_from_scenario(scenario),
+        scenario.K[0],
         omega_rad_s=math.pi / 2,
         target_amplitude_m=2.0,
-        Th=spec.Th,
-        d=spec.d,
-        n=spec.n,
-        robot=spec.robot,
     )
     simulated = simulate(scenario).error_amplitude(math.pi / 2, last_s=8.0)
     assert simulated == pytest.approx(analytic, rel=0.01)

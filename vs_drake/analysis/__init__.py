@@ -24,11 +24,18 @@ from vs_drake.analysis.robot_model import (
     state_space_polynomials,
     zoh_resample,
 )
-from vs_drake.analysis.stability import closed_loop_poles, k_max, k_max_table, spectral_radius
+from vs_drake.analysis.stability import (
+    closed_loop_poles,
+    k_max,
+    k_max_of,
+    k_max_table,
+    spectral_radius,
+)
 from vs_drake.analysis.steady_state import (
     ERROR_ORDERS,
     SteadyStateErrors,
     sinusoid_error_amplitude,
+    sinusoid_error_amplitude_of,
     steady_state_errors,
     steady_state_errors_of,
 )
@@ -48,10 +55,12 @@ __all__ = [
     "spectral_radius",
     "k_max",
     "k_max_table",
+    "k_max_of",
     "steady_state_errors",
     "steady_state_errors_of",
     "scenario_report",
     "sinusoid_error_amplitude",
+    "sinusoid_error_amplitude_of",
     "robot_tf",
     "output_tfs",
     "error_tfs",

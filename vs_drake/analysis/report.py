@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from vs_drake.analysis.loops import loop_spec_from_scenario
-from vs_drake.analysis.stability import k_max_of_polynomials
+from vs_drake.analysis.stability import k_max_of
 from vs_drake.analysis.steady_state import ERROR_ORDERS, steady_state_errors_of
 
 __all__ = ["scenario_report"]
@@ -22,7 +22,7 @@ def scenario_report(scenario) -> dict:
     K = float(scenario.K[0])
     poles = spec.poles(K)
     radius = spec.spectral_radius(K)
-    limit = float(k_max_of_polynomials([spec.characteristic()])[0])
+    limit = k_max_of(spec)
     errors = steady_state_errors_of(spec, K)
     notes = []
     if scenario.saturation is not None:

@@ -30,13 +30,13 @@ from collections.abc import Sequence
 import numpy as np
 
 from vs_drake.analysis.loops import LoopSpec
-from vs_drake.low_level_model import EQ35_DENOMINATOR, EQ35_NUMERATOR
 
 __all__ = [
     "closed_loop_poles",
     "spectral_radius",
     "k_max",
     "k_max_table",
+    "k_max_of",
     "k_max_of_polynomials",
     "crossing_gains",
 ]
@@ -51,25 +51,15 @@ _REAL_GAIN_RTOL = 1e-6
 _TRIM_RTOL = 1e-13
 
 
-def closed_loop_poles(
-    scheme: str,
-    *,
-    K: float,
-    Th: float,
-    d: int,
-    n: int = 1,
-    robot: str = "integrator",
-    numerator=EQ35_NUMERATOR,
-    denominator=EQ35_DENOMINATOR,
-    Kd: float = 0.0,
-    kv: float = 1.0,
-) -> np.ndarray:
+def closed_loop_poles(scheme: str, *, K: float, **loop) -> np.ndarray:
     """The roots of P0 + K·P1, sorted by decreasing modulus (then angle).
 
-    They are the eigenvalues of the loop's one-period map at T_h; the Drake diagram's
-    map has these and extra eigenvalues 0 (memories outside the loop).
+    ``loop``: the keyword arguments of :func:`k_max` (Th, d, n, robot, numerator,
+    denominator, Kd, kv). These are the eigenvalues of the loop's one-period map at
+    T_h; the Drake diagram's map has these and extra eigenvalues 0 (memories outside
+    the loop).
     """
-    return LoopSpec(scheme, Th, d, n, robot, numerator, denominator, Kd, kv).poles(K)
+    return LoopSpec(scheme, **loop).poles(K)
 
 
 def spectral_radius(scheme: str, *, K: float, **loop) -> float:
@@ -97,22 +87,25 @@ def k_max(
     2 sin(π/(4d + 2))/T_h for Corke's.
     """
     spec = LoopSpec(scheme, Th, d, n, robot, numerator, denominator, Kd, kv)
+    return k_max_of(spec)
+
+
+def k_max_of(spec: LoopSpec) -> float:
+    """:func:`k_max` of a :class:`LoopSpec`."""
     return float(k_max_of_polynomials([spec.characteristic()])[0])
 
 
 def k_max_table(
     scheme: str,
     *,
-    Th: float,
     d: Sequence[int] | np.ndarray | int,
     n: Sequence[int] | np.ndarray | int = 1,
-    robot: str = "integrator",
-    numerator=EQ35_NUMERATOR,
-    denominator=EQ35_DENOMINATOR,
-    Kd: float = 0.0,
-    kv: float = 1.0,
+    **loop,
 ) -> np.ndarray:
     """:func:`k_max` for every (d, n) of ``np.broadcast(d, n)``, as an array of that shape.
+
+    ``loop``: the other keyword arguments of :func:`k_max` (Th, robot, numerator,
+    denominator, Kd, kv).
 
     E.g. ``k_max_table("corke", Th=0.04, d=np.arange(16)[:, None], n=np.arange(1, 201),
     robot="transfer_function")`` is a 16 × 200 table. One batch per delay: the robots
@@ -123,7 +116,7 @@ def k_max_table(
     result = np.empty(len(d_values))
 
     def spec(d_value, n_value):
-        return LoopSpec(scheme, Th, d_value, n_value, robot, numerator, denominator, Kd, kv)
+        return LoopSpec(scheme, d=d_value, n=n_value, **loop)
 
     robots = {n_value: spec(0, n_value).robot_polynomials for n_value in dict.fromkeys(n_values)}
     for d_value in dict.fromkeys(d_values):

@@ -34,7 +34,6 @@ import numpy as np
 
 from vs_drake.analysis.loops import LoopSpec, check_gain
 from vs_drake.analysis.polynomials import root_multiplicity_at_one
-from vs_drake.low_level_model import EQ35_DENOMINATOR, EQ35_NUMERATOR
 
 __all__ = [
     "ERROR_ORDERS",
@@ -42,6 +41,7 @@ __all__ = [
     "steady_state_errors",
     "steady_state_errors_of",
     "sinusoid_error_amplitude",
+    "sinusoid_error_amplitude_of",
 ]
 
 ERROR_ORDERS = ("position", "velocity", "acceleration")  # input t^m/m!, m = 0, 1, 2
@@ -68,22 +68,12 @@ class SteadyStateErrors:
         return self.stable and getattr(self, source)[order] == 0.0
 
 
-def steady_state_errors(
-    scheme: str,
-    *,
-    K: float,
-    Th: float,
-    d: int,
-    n: int = 1,
-    robot: str = "integrator",
-    numerator=EQ35_NUMERATOR,
-    denominator=EQ35_DENOMINATOR,
-    Kd: float = 0.0,
-    kv: float = 1.0,
-) -> SteadyStateErrors:
-    """The final-value theorem applied to e for each input (see the module docstring)."""
-    spec = LoopSpec(scheme, Th, d, n, robot, numerator, denominator, Kd, kv)
-    return steady_state_errors_of(spec, K)
+def steady_state_errors(scheme: str, *, K: float, **loop) -> SteadyStateErrors:
+    """The final-value theorem applied to e for each input (see the module docstring).
+
+    ``loop``: the keyword arguments of :func:`~vs_drake.analysis.stability.k_max`.
+    """
+    return steady_state_errors_of(LoopSpec(scheme, **loop), K)
 
 
 def steady_state_errors_of(spec: LoopSpec, K: float) -> SteadyStateErrors:
@@ -122,27 +112,38 @@ def sinusoid_error_amplitude(
     omega_rad_s: float,
     target_amplitude_m: float = 1.0,
     dx_ref_amplitude_m: float = 0.0,
-    Th: float,
-    d: int,
-    n: int = 1,
-    robot: str = "integrator",
-    numerator=EQ35_NUMERATOR,
-    denominator=EQ35_DENOMINATOR,
-    Kd: float = 0.0,
-    kv: float = 1.0,
+    **loop,
 ) -> float:
     """Steady-state amplitude of e for x_t = A_t sin(ωt), Δx_Ref = A_r sin(ωt) (same phase).
 
     |G_target(e^{jωT_h})·A_t + G_dx_ref(e^{jωT_h})·A_r|, valid for a stable loop (nan
-    otherwise); cos instead of sin gives the same amplitude.
+    otherwise); cos instead of sin gives the same amplitude. ``loop``: the keyword
+    arguments of :func:`~vs_drake.analysis.stability.k_max`.
     """
+    return sinusoid_error_amplitude_of(
+        LoopSpec(scheme, **loop),
+        K,
+        omega_rad_s=omega_rad_s,
+        target_amplitude_m=target_amplitude_m,
+        dx_ref_amplitude_m=dx_ref_amplitude_m,
+    )
+
+
+def sinusoid_error_amplitude_of(
+    spec: LoopSpec,
+    K: float,
+    *,
+    omega_rad_s: float,
+    target_amplitude_m: float = 1.0,
+    dx_ref_amplitude_m: float = 0.0,
+) -> float:
+    """:func:`sinusoid_error_amplitude` of a :class:`LoopSpec` at gain K."""
     if not (isinstance(omega_rad_s, int | float) and math.isfinite(omega_rad_s)):
         raise ValueError(f"omega_rad_s must be a finite number, got {omega_rad_s!r}")
-    spec = LoopSpec(scheme, Th, d, n, robot, numerator, denominator, Kd, kv)
     K = check_gain(K)
     if not spec.spectral_radius(K) < 1.0:
         return math.nan
-    z = np.exp(1j * omega_rad_s * Th)
+    z = np.exp(1j * omega_rad_s * spec.Th)
     error = spec.error_polynomials(K)
     phasor = sum(
         amplitude * np.polyval(num, z) / np.polyval(den, z)

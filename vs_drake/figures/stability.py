@@ -37,7 +37,7 @@ from vs_drake.analysis import (
     k_max_table,
     loop_spec_from_scenario,
     sinusoid_error_amplitude,
-    spectral_radius,
+    sinusoid_error_amplitude_of,
     steady_state_errors,
 )
 from vs_drake.figures.paper_panels import LINE_STYLES, plt, save_figure
@@ -142,9 +142,7 @@ def _fig6_rows() -> list[dict]:
     for (panel, scheme), stable in expected.items():
         scenario = load_scenario(f"fig6{panel}", [f"scheme={scheme}"])
         spec = loop_spec_from_scenario(scenario)
-        radius = spectral_radius(
-            scheme, K=scenario.K[0], Th=spec.Th, d=spec.d, n=spec.n, robot=spec.robot
-        )
+        radius = spec.spectral_radius(scenario.K[0])
         verdict = "stable" if radius < 1 else "unstable"
         rows.append(
             _row(
@@ -263,16 +261,11 @@ def _simulated_amplitudes(names):
     for name in names:
         for scheme in ("proposed", "corke"):
             scenario = load_scenario(name, [f"scheme={scheme}"])
-            spec = loop_spec_from_scenario(scenario)
             result = simulate(scenario)
             simulated = result.error_amplitude(OMEGA, last_s=4.0)
-            analytic = sinusoid_error_amplitude(
-                scheme,
-                K=scenario.K[0],
-                Th=spec.Th,
-                d=spec.d,
-                n=spec.n,
-                robot=spec.robot,
+            analytic = sinusoid_error_amplitude_of(
+                loop_spec_from_scenario(scenario),
+                scenario.K[0],
                 omega_rad_s=OMEGA,
                 target_amplitude_m=2.0,
             )
