@@ -223,7 +223,7 @@ def _reproduce(args) -> int:
     )
     for row in failed:
         print(
-            f"  not reproduced: {row['figure']}{row['panel']} {row['scheme']}: {row['claim']}",
+            f"  not reproduced: {row['figure']} {row['panel']} {row['scheme']}: {row['claim']}",
             file=sys.stderr,
         )
     return 0

@@ -9,6 +9,8 @@ import math
 import control
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from vs_drake.analysis import (
     closed_loop_poles,
@@ -148,3 +150,30 @@ def test_bad_arguments_are_rejected():
         k_max_table("corke", Th=TH, d=np.array([2.0]))
     with pytest.raises(ValueError, match="K must be a finite number >= 0"):
         spectral_radius("corke", K=-1.0, Th=TH, d=2)
+
+
+@settings(max_examples=60)
+@given(
+    scheme=st.sampled_from(["proposed", "corke", "corke_predictive", "pd"]),
+    robot=st.sampled_from(["integrator", "transfer_function"]),
+    d=st.integers(0, 15),
+    n=st.integers(1, 60),
+    kv=st.floats(0.3, 1.7),
+    Kd=st.floats(0.0, 1.2),
+    poles=st.lists(st.floats(-0.9, 0.9), min_size=0, max_size=3),
+)
+def test_fuzz_k_max_meets_its_definition(scheme, robot, d, n, kv, Kd, poles):
+    """Any loop, any unit-gain low level: stable on (0, K_max), a pole on |z| = 1 at K_max."""
+    denominator = tuple(np.poly(poles)) if poles else (1.0,)
+    gain = float(np.polyval(denominator, 1.0))
+    loop = dict(
+        Th=TH, d=d, n=n, robot=robot, Kd=Kd, kv=kv, numerator=(gain,), denominator=denominator
+    )
+    limit = k_max(scheme, **loop)
+    if limit == 0.0:
+        assert spectral_radius(scheme, K=1e-6, **loop) >= 1 - 1e-12
+        return
+    assert limit < math.inf  # R(z) is strictly proper: some pole leaves for large K
+    radii = [spectral_radius(scheme, K=K, **loop) for K in limit * np.geomspace(1e-4, 1 - 1e-7, 60)]
+    assert max(radii) < 1.0
+    assert spectral_radius(scheme, K=limit, **loop) == pytest.approx(1.0, abs=1e-7)

@@ -52,7 +52,13 @@ def error_tfs(scheme: str, *, K: float, Th: float, d: int, **loop) -> dict:
 
 
 def gain_loop_tf(scheme: str, *, Th: float, d: int, **loop) -> control.TransferFunction:
-    """L(z) with characteristic equation 1 + K·L(z) = 0 (e.g. R(z) for the proposed scheme)."""
+    """L(z) with characteristic equation 1 + K·L(z) = 0 (e.g. R(z) for the proposed scheme).
+
+    Its gain margin is K_max when the loop is stable for small K. python-control's
+    ``stability_margins`` (0.10) reports the phase crossovers inside 0 < ω < π/T_h,
+    plus a spurious one at ω = 0 (the integrator), but not one at z = −1: there the
+    margin is −1/L(−1), which is the proposed scheme's limit with R = Int(z).
+    """
     p0, p1 = LoopSpec(scheme, Th, d, **loop).characteristic()
     return _tf(p1, p0, Th)
 
