@@ -146,7 +146,10 @@ def _analyze(args) -> int:
     scenario = _load(args)
     from vs_drake.analysis import scenario_report
 
-    report = scenario_report(scenario)
+    try:
+        report = scenario_report(scenario)
+    except ValueError as error:
+        raise UsageError(f"analyze: {error}") from None
     if args.json:
         print(json.dumps(report, indent=2, allow_nan=False))
     else:

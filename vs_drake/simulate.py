@@ -65,19 +65,21 @@ class SimulationResult:
         window = self.t >= self.t[-1] - last_s - 1e-9
         return float(np.max(np.abs(self.error[window])))
 
-    def error_amplitude(self, omega_rad_s: float, last_s: float) -> float:
+    def error_amplitude(self, omega_rad_s: float, last_s: float):
         """Amplitude of the error's sinusoid at ω over the last ``last_s`` seconds (m).
 
         Least-squares fit of a·sin(ωt) + b·cos(ωt) to Δx − Δx_Ref on those samples,
-        √(a² + b²): the steady-state amplitude once the transient has died out.
+        √(a² + b²): the steady-state amplitude once the transient has died out. A float
+        for a single-axis run (one per axis for 2-D signals); nan if the run diverged.
         """
         if self.diverged or not self.t.size:
             return math.nan
         window = self.t >= self.t[-1] - last_s - 1e-9
         t = self.t[window]
         basis = np.column_stack([np.sin(omega_rad_s * t), np.cos(omega_rad_s * t)])
-        (a, b), *_ = np.linalg.lstsq(basis, self.error[window], rcond=None)
-        return float(math.hypot(a, b))
+        coefficients, *_ = np.linalg.lstsq(basis, self.error[window], rcond=None)
+        amplitude = np.hypot(coefficients[0], coefficients[1])
+        return float(amplitude) if np.ndim(amplitude) == 0 else amplitude
 
 
 def simulate(

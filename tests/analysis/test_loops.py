@@ -6,11 +6,13 @@ characteristic polynomial against the free response of the hand-written loops of
 tests/reference_loops.py, which must obey its recurrence.
 """
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 from reference_loops import reference_loop
 
-from vs_drake.analysis.loops import LoopSpec
+from vs_drake.analysis.loops import LoopSpec, loop_spec_from_scenario
 from vs_drake.analysis.robot_model import robot_polynomials
 
 POINTS = (1.7, -0.3 + 0.8j, np.exp(0.4j), 0.2 - 1.1j)
@@ -191,3 +193,25 @@ def test_bad_gain_is_rejected():
     for bad in (-1.0, float("nan"), "3"):
         with pytest.raises(ValueError, match="K must be a finite number >= 0"):
             spec.poles(bad)
+
+
+def test_only_single_axis_loops_of_sections_3_4_come_from_scenarios():
+    scenario = SimpleNamespace(
+        scheme="corke",
+        Th=0.04,
+        d=2,
+        n=10,
+        robot="transfer_function",
+        low_level_numerator=[0.125, 0.1057],
+        low_level_denominator=[1.0, -1.3758, 0.6065],
+        K=[10.0],
+        Kd=[0.0],
+        kv=1.0,
+    )
+    assert loop_spec_from_scenario(scenario) == LoopSpec("corke", 0.04, 2, 10, "transfer_function")
+    with pytest.raises(ValueError, match="robot must be one of .* for the analysis, got 'gantry'"):
+        loop_spec_from_scenario(SimpleNamespace(**{**vars(scenario), "robot": "gantry"}))
+    with pytest.raises(
+        ValueError, match=r"K must be one number for the analysis, got \[3.0, 4.0\]"
+    ):
+        loop_spec_from_scenario(SimpleNamespace(**{**vars(scenario), "K": [3.0, 4.0]}))

@@ -1,5 +1,6 @@
 """Steady-state errors: the final-value theorem (Props. 2–4) and sinusoids, against simulation."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -126,6 +127,11 @@ def test_error_amplitude_of_a_simulation_result_is_a_least_squares_fit():
         wall_time_s=0.0,
     )
     assert result.error_amplitude(1.5, last_s=6.0) == pytest.approx(0.3, rel=1e-9)
+    two_axes = dataclasses.replace(
+        result, x_t=np.column_stack([error, 2 * error]), x_r=0 * t[:, None]
+    )
+    two_axes = dataclasses.replace(two_axes, dx_ref=0 * t[:, None])
+    np.testing.assert_allclose(two_axes.error_amplitude(1.5, last_s=6.0), [0.3, 0.6], rtol=1e-9)
 
 
 def test_bad_frequency_is_rejected():

@@ -231,7 +231,19 @@ def _same_length(*polynomials) -> list[np.ndarray]:
 
 
 def loop_spec_from_scenario(scenario) -> LoopSpec:
-    """The :class:`LoopSpec` of a :class:`vs_drake.scenario.Scenario` (read by attribute)."""
+    """The :class:`LoopSpec` of a :class:`vs_drake.scenario.Scenario` (read by attribute).
+
+    Only the single-axis loops of Sections 3–4 are analysed: ValueError for another
+    robot model or for one gain per axis.
+    """
+    if scenario.robot not in ROBOTS:
+        raise ValueError(
+            f"robot must be one of {' | '.join(ROBOTS)} for the analysis, got {scenario.robot!r}"
+        )
+    for name in ("K", "Kd"):
+        values = list(getattr(scenario, name))
+        if len(values) != 1:
+            raise ValueError(f"{name} must be one number for the analysis, got {values}")
     return LoopSpec(
         scheme=scenario.scheme,
         Th=float(scenario.Th),
