@@ -17,7 +17,9 @@ loops at T_s = T_h/n (1 ms with n = 40), their instants coinciding exactly::
 X and Y each run their own kinematic loop (their own K); Z holds its position (its
 PI on a zero velocity reference integrates the position error; its integral starts
 at the carried weight). Δx is measured geometrically (the marker's position relative
-to the camera's optical centre along world X and Y), delayed d frames.
+to the camera's optical centre along world X and Y), delayed d frames — or, with
+``camera: rendered | synthetic``, by the vision chain of :mod:`vs_drake.vision`: an
+image of the turntable at every t_k, a colour-blob detector, then the same delay.
 """
 
 from __future__ import annotations
@@ -42,6 +44,7 @@ from vs_drake.systems.encoder import Encoder
 from vs_drake.systems.frame_positions import FramePositions
 from vs_drake.systems.geometric_camera import GeometricCamera
 from vs_drake.systems.velocity_controller import VelocityPIController
+from vs_drake.vision import add_camera
 
 __all__ = [
     "build_cartesian_diagram",
@@ -91,17 +94,30 @@ def build_cartesian_diagram(scenario) -> Diagram:
         ),
     )
     builder.Connect(plant.get_body_poses_output_port(), frames.get_input_port())
-    camera = builder.AddNamedSystem("camera", GeometricCamera(size=2))
     x_t = frames.GetOutputPort("marker_position")
     x_r = frames.GetOutputPort("camera_position")
-    builder.Connect(x_t, camera.GetInputPort("target_position"))
-    builder.Connect(x_r, camera.GetInputPort("robot_position"))
+    vision_exports = {}
+    if scenario.camera == "geometric":
+        camera = builder.AddNamedSystem("camera", GeometricCamera(size=2))
+        builder.Connect(x_t, camera.GetInputPort("target_position"))
+        builder.Connect(x_r, camera.GetInputPort("robot_position"))
+        measurement, valid = camera.GetOutputPort("measurement"), camera.GetOutputPort("valid")
+    else:
+        model = add_camera(builder, hardware, scenario)
+        detector = model.detector
+        measurement, valid = detector.GetOutputPort("measurement"), detector.GetOutputPort("valid")
+        vision_exports = {
+            "centroid_px": detector.GetOutputPort("centroid_px"),
+            "valid": valid,
+            "blob_area_px": detector.GetOutputPort("area_px"),
+            "color_image": model.image,
+        }
 
     loop = add_kinematic_loop(
         builder,
         scenario,
-        measurement=camera.GetOutputPort("measurement"),
-        valid=camera.GetOutputPort("valid"),
+        measurement=measurement,
+        valid=valid,
         robot_position=tracking_axes.get_output_port(),
         true_target_position=x_t,
     )
@@ -131,7 +147,9 @@ def build_cartesian_diagram(scenario) -> Diagram:
         builder.ExportOutput(exports[name], name)
     builder.ExportOutput(controller.GetOutputPort("actuator_force"), "actuator_force")
     builder.ExportOutput(controller.GetOutputPort("estimated_velocity"), "estimated_velocity")
-    # For visualisers (Meshcat) and, later, cameras outside this diagram.
+    for name, port in vision_exports.items():
+        builder.ExportOutput(port, name)
+    # For visualisers (Meshcat) outside this diagram.
     builder.ExportOutput(hardware.scene_graph.get_query_output_port(), "query_object")
     diagram = builder.Build()
     diagram.set_name(f"turntable_experiment_{scenario.scheme}")

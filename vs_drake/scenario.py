@@ -42,6 +42,8 @@ SCHEMES = tuple(CONTROLLERS)
 ROBOTS = ("integrator", "continuous_integrator", "transfer_function", "cartesian_urdf")
 TURNTABLE_TARGET = "turntable"  # the target of robot: cartesian_urdf
 INTEGRATION_SCHEMES = ("runge_kutta2", "runge_kutta3", "runge_kutta5", "semi_explicit_euler")
+CAMERAS = ("geometric", "rendered", "synthetic")
+RENDER_BACKENDS = ("EGL", "GLX")
 PREDICTORS = ("perfect",)
 MAX_SAMPLES = 10_000_000  # kinematic samples in a run
 MAX_FAST_STEPS = 100_000_000  # low-level steps in a run
@@ -80,6 +82,21 @@ class CartesianOptions:
 
 
 @dataclass
+class VisionOptions:
+    """The camera and blob detector of Section 6.1 (camera: rendered | synthetic)."""
+
+    width_px: int = 640
+    height_px: int = 480
+    focal_px: float = 400.0  # 400 px/m on the turntable plane, 1 m below the camera
+    render_backend: str = "EGL"  # RenderEngineVtk backend for camera: rendered
+    min_area_px: float = 20.0  # smaller blobs are not the marker
+    # Real-world effects, off by default, drawn from (seed, frame index):
+    pixel_noise_std_px: float = 0.0  # Gaussian noise on the centroid
+    frame_drop_probability: float = 0.0  # each frame lost with this probability
+    occlusions_s: list[list[float]] = field(default_factory=list)  # [[t0, t1], …] marker hidden
+
+
+@dataclass
 class Scenario:
     """One simulation: a single-axis loop of Sections 3–4 or the Section 6 experiment."""
 
@@ -103,6 +120,9 @@ class Scenario:
     low_level_numerator: list[float] = field(default_factory=lambda: list(EQ35_NUMERATOR))
     low_level_denominator: list[float] = field(default_factory=lambda: list(EQ35_DENOMINATOR))
     cartesian: CartesianOptions = field(default_factory=CartesianOptions)
+    camera: str = "geometric"  # geometric | rendered | synthetic (the latter two: cartesian_urdf)
+    vision: VisionOptions = field(default_factory=VisionOptions)
+    seed: int = 0  # seeds every random effect; same scenario and seed, same numbers
 
     # -- derived quantities, valid after load_scenario() ------------------------------
     def periods(self) -> MultiRatePeriods:
@@ -359,10 +379,15 @@ def _validate(s: Scenario) -> None:
         fail("t_final", f"gives more than {MAX_FAST_STEPS} low-level steps", s.t_final)
     times = np.arange(periods.num_samples(s.t_final)) * periods.kinematic_s
     expressions = ["dx_ref"]
+    if s.camera not in CAMERAS:
+        fail("camera", f"must be one of {' | '.join(CAMERAS)}", s.camera)
+    if s.camera != "geometric" and s.robot != "cartesian_urdf":
+        fail("camera", "needs robot cartesian_urdf (the single-axis loops have no scene)", s.camera)
     if s.robot == "cartesian_urdf":
         if s.target != TURNTABLE_TARGET:
             fail("target", f"must be {TURNTABLE_TARGET!r} for robot cartesian_urdf", s.target)
         _validate_cartesian(s.cartesian)
+        _validate_vision(s.vision)
     else:
         expressions.append("target")
     for key in expressions:
@@ -411,3 +436,25 @@ def _validate_cartesian(c: CartesianOptions) -> None:
             fail(key, "must be finite and >= 0", value)
     if not all(v > 0 for v in c.proportional_gain_Ns_per_m):
         fail("proportional_gain_Ns_per_m", "must be > 0", c.proportional_gain_Ns_per_m)
+
+
+def _validate_vision(v: VisionOptions) -> None:
+    def fail(key, message, value):
+        raise ScenarioError(f"vision.{key}: {message}, got {value!r}")
+
+    for key in ("width_px", "height_px"):
+        if not 16 <= getattr(v, key) <= 8192:
+            fail(key, "must be an integer in [16, 8192]", getattr(v, key))
+    for key in ("focal_px", "min_area_px"):
+        value = getattr(v, key)
+        if not (math.isfinite(value) and value > 0):
+            fail(key, "must be > 0", value)
+    if v.render_backend not in RENDER_BACKENDS:
+        fail("render_backend", f"must be one of {' | '.join(RENDER_BACKENDS)}", v.render_backend)
+    if not (math.isfinite(v.pixel_noise_std_px) and v.pixel_noise_std_px >= 0):
+        fail("pixel_noise_std_px", "must be >= 0", v.pixel_noise_std_px)
+    if not 0 <= v.frame_drop_probability <= 1:
+        fail("frame_drop_probability", "must be in [0, 1]", v.frame_drop_probability)
+    for window in v.occlusions_s:
+        if len(window) != 2 or not all(math.isfinite(t) for t in window) or window[0] > window[1]:
+            fail("occlusions_s", "must be [start, end] pairs (s) with start <= end", v.occlusions_s)
