@@ -95,7 +95,7 @@ def test_a_file_is_loaded_and_overridden(tmp_path):
         ("K", "--set: expected key=value, got 'K'"),
         ("low_level_numerator=[1, 2, 3, 4]", "low_level_numerator: must not have a higher degree"),
         ("low_level_denominator=[0, 1]", "low_level_denominator: must have a non-zero leading"),
-        ("K=[]", "K: expected at least one value"),
+        ("K=[]", "K: expected at least one value, got []"),
     ],
 )
 def test_bad_values_give_one_line_errors_naming_the_field(override, message):

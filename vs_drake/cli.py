@@ -54,6 +54,15 @@ def _parser() -> argparse.ArgumentParser:
         metavar="FILE.html",
         help="write a self-contained Meshcat replay of the run (robot cartesian_urdf)",
     )
+    simulate.add_argument(
+        "--frames", metavar="DIR", help="write camera images, annotated, into DIR (a camera)"
+    )
+    simulate.add_argument(
+        "--frame-every", type=int, default=5, metavar="K", help="write one image in K (5)"
+    )
+    simulate.add_argument(
+        "--video", metavar="FILE.mp4", help="write the camera stream as a video (a camera)"
+    )
     simulate.set_defaults(handler=_simulate)
 
     reproduce = commands.add_parser(
@@ -121,13 +130,44 @@ def _simulate(args) -> int:
         from pydrake.geometry import Meshcat
 
         meshcat = Meshcat()  # serves on localhost only; the replay is written as a file
-    result = simulate(scenario, meshcat=meshcat)
+    recorder = None
+    if args.frames or args.video:
+        if scenario.camera == "geometric":
+            raise UsageError(
+                "--frames/--video: the scenario has no images (set camera=synthetic"
+                " or camera=rendered)"
+            )
+        if args.frame_every < 1:
+            raise UsageError(f"--frame-every: must be >= 1, got {args.frame_every}")
+        recorder = _FrameRecorder(args.frames, args.frame_every, args.video, scenario)
+    from vs_drake.vision import RenderingUnavailableError
+
+    try:
+        result = simulate(scenario, meshcat=meshcat, on_frame=recorder)
+    except RenderingUnavailableError as error:
+        if recorder is not None:
+            recorder.discard()
+        raise UsageError(str(error)) from None
+    except BaseException:
+        if recorder is not None:
+            recorder.discard()
+        raise
+    if recorder is not None:
+        recorder.finish()
     if args.csv:
         write_csv(result, args.csv)
     if meshcat is not None:
         from vs_drake.paper_diagrams import write_text_atomically
 
         write_text_atomically(Path(args.meshcat_html), meshcat.StaticHtml())
+    lost = result.target_lost_intervals()
+    if lost:
+        total = sum(end - start for start, end in lost) + len(lost) * scenario.periods().kinematic_s
+        spans = ", ".join(f"{start:.2f}-{end:.2f} s" for start, end in lost[:5])
+        more = f" and {len(lost) - 5} more" if len(lost) > 5 else ""
+        print(
+            f"target lost {len(lost)} time(s), {total:.2f} s in all: {spans}{more}", file=sys.stderr
+        )
     status = (
         f"diverged at t={result.diverged_at:.6g} s"
         if result.diverged
@@ -139,6 +179,71 @@ def _simulate(args) -> int:
         file=sys.stderr,
     )
     return 0
+
+
+class _FrameRecorder:
+    """Writes annotated frames (every K-th) and/or the whole stream as a video.
+
+    Frames go to a temporary folder renamed to DIR at the end and the video to a
+    temporary file renamed likewise, so a failed run leaves no partial output.
+    """
+
+    def __init__(self, frames_dir, every, video_path, scenario):
+        import tempfile
+
+        self._every = every
+        self._frames_dir = Path(frames_dir) if frames_dir else None
+        if (
+            self._frames_dir is not None
+            and self._frames_dir.exists()
+            and any(self._frames_dir.iterdir())
+        ):
+            raise UsageError(f"--frames: {str(self._frames_dir)!r} exists and is not empty")
+        self._staging = (
+            Path(tempfile.mkdtemp(prefix=".frames.", dir=self._frames_dir.parent or "."))
+            if self._frames_dir is not None
+            else None
+        )
+        self._video_path = Path(video_path) if video_path else None
+        self._video = None
+        self._fps = 1.0 / scenario.periods().kinematic_s
+
+    def __call__(self, frame):
+        import cv2
+
+        from vs_drake.vision import annotate_frame
+
+        image = annotate_frame(frame)
+        if self._staging is not None and frame.index % self._every == 0:
+            cv2.imwrite(str(self._staging / f"frame_{frame.index:06d}.png"), image)
+        if self._video_path is not None:
+            if self._video is None:
+                self._video_tmp = self._video_path.with_name(f".{self._video_path.name}.tmp.mp4")
+                height, width = image.shape[:2]
+                fourcc = cv2.VideoWriter_fourcc(*"mp4v")
+                self._video = cv2.VideoWriter(
+                    str(self._video_tmp), fourcc, self._fps, (width, height)
+                )
+            self._video.write(image)
+
+    def finish(self):
+        if self._video is not None:
+            self._video.release()
+            self._video_tmp.replace(self._video_path)
+        if self._staging is not None:
+            self._frames_dir.mkdir(parents=True, exist_ok=True)
+            for path in sorted(self._staging.iterdir()):
+                path.replace(self._frames_dir / path.name)
+            self._staging.rmdir()
+
+    def discard(self):
+        import shutil
+
+        if self._video is not None:
+            self._video.release()
+            self._video_tmp.unlink(missing_ok=True)
+        if self._staging is not None:
+            shutil.rmtree(self._staging, ignore_errors=True)
 
 
 def _reproduce(args) -> int:

@@ -294,8 +294,6 @@ def _check_value(key: str, hint, value):
         return _as_number(key, value)
     if typing.get_origin(base) is list:
         items = value if isinstance(value, list) else [value]
-        if not items:
-            raise ScenarioError(f"{key}: expected at least one value, got []")
         (item_type,) = typing.get_args(base)
         return [_check_value(key, item_type, v) for v in items]
     raise AssertionError(f"unhandled field type {hint} for {key}")
@@ -323,6 +321,9 @@ def _validate(s: Scenario) -> None:
         if not all(math.isfinite(v) for v in values):
             fail(key, "must be finite", value)
 
+    for key in ("K", "Kd", "x_r0", "low_level_numerator", "low_level_denominator"):
+        if not getattr(s, key):
+            fail(key, "expected at least one value", getattr(s, key))
     if s.scheme not in SCHEMES:
         fail("scheme", f"must be one of {' | '.join(SCHEMES)}", s.scheme)
     if s.robot not in ROBOTS:
@@ -430,7 +431,7 @@ def _validate_cartesian(c: CartesianOptions) -> None:
         fail("gantry_joints", "must name the X, Y and Z joints", c.gantry_joints)
     for key in ("proportional_gain_Ns_per_m", "integral_gain_N_per_m"):
         value = getattr(c, key)
-        if len(value) not in (1, 3):
+        if len(value) not in (1, 3):  # (an empty list included)
             fail(key, "must be one number or three (X, Y, Z)", value)
         if not all(math.isfinite(v) and v >= 0 for v in value):
             fail(key, "must be finite and >= 0", value)

@@ -13,11 +13,12 @@ from pathlib import Path
 import numpy as np
 from pydrake.systems.analysis import Simulator, SimulatorStatus
 from pydrake.systems.framework import DiagramBuilder, PortDataType
-from pydrake.systems.primitives import LogVectorOutput
+from pydrake.systems.primitives import AffineSystem, LogVectorOutput, Multiplexer
 
 from vs_drake.builder import build_diagram
 from vs_drake.scenario import Scenario
 from vs_drake.systems.divergence_guard import DivergenceGuard
+from vs_drake.systems.frame_tap import FrameTap
 
 __all__ = ["SimulationResult", "simulate", "write_csv", "CSV_COLUMNS", "DIVERGENCE_LIMIT_M"]
 
@@ -64,6 +65,16 @@ class SimulationResult:
         simulated = self.t[-1] if self.t.size else 0.0
         return simulated / self.wall_time_s if self.wall_time_s > 0 else math.inf
 
+    def target_lost_intervals(self) -> list[tuple[float, float]]:
+        """[(first, last)] sample times of each run of frames without the marker."""
+        valid = self.extras.get("valid")
+        if valid is None:
+            return []
+        lost = np.concatenate([[False], np.asarray(valid).reshape(-1) < 0.5, [False]])
+        edges = np.flatnonzero(np.diff(lost.astype(int)))
+        starts, ends = edges[::2], edges[1::2]
+        return [(float(self.t[a]), float(self.t[b - 1])) for a, b in zip(starts, ends, strict=True)]
+
     def max_abs_error(self, last_s: float = 5.0) -> float:
         """max |Δx − Δx_Ref| over the last ``last_s`` seconds of the run (nan if diverged)."""
         if self.diverged or not self.t.size:
@@ -87,6 +98,8 @@ def simulate(
     *,
     divergence_limit_m: float = DIVERGENCE_LIMIT_M,
     meshcat=None,
+    on_frame=None,
+    frame_every: int = 1,
 ) -> SimulationResult:
     """Simulates ``scenario`` from 0 to its t_final with Drake's Simulator.
 
@@ -98,6 +111,9 @@ def simulate(
 
     ``meshcat``: a pydrake Meshcat to record the run into (scenarios with geometry,
     robot cartesian_urdf); afterwards ``meshcat.StaticHtml()`` is a self-contained replay.
+
+    ``on_frame``: with a camera (``camera: rendered | synthetic``), called with every
+    ``frame_every``-th :class:`~vs_drake.systems.frame_tap.CameraFrame` as the run goes.
     """
     periods = scenario.periods()
     builder = DiagramBuilder()
@@ -116,6 +132,8 @@ def simulate(
     )
     builder.Connect(loop.GetOutputPort("robot_position"), guard.get_input_port())
     visualizer = _add_meshcat(builder, loop, meshcat, periods.kinematic_s) if meshcat else None
+    if on_frame is not None:
+        _add_frame_tap(builder, loop, on_frame, frame_every, periods.kinematic_s)
     diagram = builder.Build()
     simulator = Simulator(diagram)
     if scenario.robot == "cartesian_urdf":
@@ -167,20 +185,46 @@ def _add_meshcat(builder, loop, meshcat, period_s):
     )
 
 
+def _add_frame_tap(builder, loop, on_frame, every, period_s):
+    if not loop.HasOutputPort("color_image"):
+        raise ValueError("this scenario has no camera images (camera: rendered | synthetic has)")
+    detector = loop.GetSubsystemByName("blob_detector")
+    # The marker's true pixel: the detector's calibration applied to the true Δx.
+    to_pixels = detector.pixels_of_offset_matrix()
+    true_px = builder.AddNamedSystem(
+        "true_marker_pixels", AffineSystem(D=to_pixels[:, 1:], y0=to_pixels[:, 0])
+    )
+    offset = builder.AddNamedSystem("marker_offset", Multiplexer([2, 2]))
+    builder.Connect(loop.GetOutputPort("target_position"), offset.get_input_port(0))
+    builder.Connect(loop.GetOutputPort("robot_position"), offset.get_input_port(1))
+    builder.Connect(offset.get_output_port(), true_px.get_input_port())
+    tap = builder.AddNamedSystem(
+        "frame_tap", FrameTap(period_s=period_s, callback=on_frame, every=every)
+    )
+    builder.Connect(loop.GetOutputPort("color_image"), tap.GetInputPort("color_image"))
+    builder.Connect(loop.GetOutputPort("centroid_px"), tap.GetInputPort("centroid_px"))
+    builder.Connect(loop.GetOutputPort("valid"), tap.GetInputPort("valid"))
+    builder.Connect(true_px.get_output_port(), tap.GetInputPort("true_px"))
+
+
 def write_csv(result: SimulationResult, path: str | Path) -> None:
     """One row per T_h sample, written atomically.
 
     Single axis: ``t,x_t,x_r,dx,dx_ref,u``. Several axes: ``t`` then, per axis a (x, y),
-    ``x_t_a,x_r_a,dx_a,dx_ref_a,u_a``.
+    ``x_t_a,x_r_a,dx_a,dx_ref_a,u_a``; with a camera, then ``u_px,v_px,valid``.
     """
     names = ("x_t", "x_r", "dx", "dx_ref", "u")
     signals = [result.x_t, result.x_r, result.dx, result.dx_ref, result.u]
     if result.x_r.ndim == 1:
-        header, columns = CSV_COLUMNS, [result.t, *signals]
+        header, columns = list(CSV_COLUMNS), [result.t, *signals]
     else:
         axes = result.scenario.axis_names
         header = ["t"] + [f"{name}_{axis}" for axis in axes for name in names]
         columns = [result.t] + [signal[:, a] for a in range(len(axes)) for signal in signals]
+    if "centroid_px" in result.extras:  # the camera's view: centroid (NaN when lost), flag
+        centroid = result.extras["centroid_px"]
+        header += ["u_px", "v_px", "valid"]
+        columns += [centroid[:, 0], centroid[:, 1], result.extras["valid"].reshape(-1)]
     write_rows_atomically(path, header, zip(*columns, strict=True))
 
 

@@ -172,3 +172,31 @@ def project_point(X_WC: RigidTransform, p_W, intrinsics: CameraInfo) -> np.ndarr
             intrinsics.focal_y() * p_C[1] / p_C[2] + c_v,
         ]
     )
+
+
+def annotate_frame(frame) -> np.ndarray:
+    """A BGR copy of a :class:`~vs_drake.systems.frame_tap.CameraFrame` for people to look at:
+    the detected centroid as a green cross, the marker's true position as a yellow
+    circle, and the time and detection status."""
+    import cv2
+
+    image = cv2.cvtColor(frame.rgba, cv2.COLOR_RGBA2BGR)
+    true_u, true_v = frame.true_px
+    if np.isfinite(true_u) and np.isfinite(true_v):
+        centre = (int(round(true_u)), int(round(true_v)))
+        cv2.circle(image, centre, 16, (0, 220, 255), 2, cv2.LINE_AA)
+    if frame.valid:
+        u, v = frame.centroid_px
+        cv2.drawMarker(
+            image,
+            (int(round(u)), int(round(v))),
+            (0, 200, 0),
+            cv2.MARKER_CROSS,
+            14,
+            1,
+            cv2.LINE_AA,
+        )
+    status = "marker found" if frame.valid else "marker LOST"
+    label = f"t = {frame.time_s:6.2f} s  frame {frame.index}  {status}"
+    cv2.putText(image, label, (8, 20), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 1, cv2.LINE_AA)
+    return image

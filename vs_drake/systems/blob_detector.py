@@ -211,6 +211,11 @@ class BlobDetector(LeafSystem):
         """Δx (m, robot X and Y) of a pixel position."""
         return np.array([(u - self._center[0]) / self._scale, -(v - self._center[1]) / self._scale])
 
+    def pixels_of_offset_matrix(self) -> np.ndarray:
+        """[c | M] with (u, v) = c + M·[x_t; x_r] (X, Y each): the inverse of to_metres."""
+        s = self._scale
+        return np.array([[self._center[0], s, 0.0, -s, 0.0], [self._center[1], 0.0, -s, 0.0, s]])
+
     def _detection(self, context) -> Detection:
         return self._detection_cache.Eval(context)
 
