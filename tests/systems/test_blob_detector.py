@@ -104,7 +104,8 @@ def test_structure():
     names = [system.get_output_port(i).get_name() for i in range(system.num_output_ports())]
     assert names == ["measurement", "valid", "centroid_px", "area_px"]
     assert system.GetOutputPort("measurement").size() == 2
-    assert system.CreateDefaultContext().num_discrete_state_groups() == 1  # the held Δx
+    # The held Δx and the last centroid (the tracking window's centre).
+    assert system.CreateDefaultContext().num_discrete_state_groups() == 2
 
 
 def test_measurement_is_in_metres_with_robot_signs():
@@ -173,9 +174,44 @@ def test_dropped_frames_and_occlusions():
     np.testing.assert_array_equal(lost, np.arange(25, 50))  # t_k in [1.0, 2.0)
 
 
+def _detect_two_frames(system, first, second):
+    """Centroid seen in ``second`` after ``first`` was seen one period earlier."""
+    simulator = Simulator(system)
+    context = simulator.get_mutable_context()
+    system.get_input_port().FixValue(context, first)
+    simulator.AdvanceTo(0.02)  # the update at t = 0 remembers the first centroid
+    system.get_input_port().FixValue(context, second)
+    return system.GetOutputPort("centroid_px").Eval(context)
+
+
+def test_tracking_window_follows_the_marker_and_finds_it_after_a_jump():
+    near, far = image_with_square(300, 200), image_with_square(500, 400)
+    moved = image_with_square(310, 195)
+    np.testing.assert_allclose(_detect_two_frames(detector(), near, moved), [314.5, 199.5])
+    np.testing.assert_allclose(_detect_two_frames(detector(), near, far), [504.5, 404.5])
+
+
+def test_tracking_window_keeps_the_tracked_blob_when_a_bigger_one_appears():
+    second = image_with_square(305, 200)
+    second.mutable_data[20:60, 20:60, :3] = RED  # a bigger red object far away
+    tracked = _detect_two_frames(detector(), image_with_square(300, 200), second)
+    np.testing.assert_allclose(tracked, [309.5, 204.5])
+    whole = _detect_two_frames(detector(search_window_px=0), image_with_square(300, 200), second)
+    np.testing.assert_allclose(whole, [39.5, 39.5])  # the largest blob in the image
+
+
+def test_window_and_whole_image_agree_on_one_marker():
+    image = image_with_square(123, 321)
+    windowed = detect_blob(image.data, window=(100, 300, 160, 360))
+    whole = detect_blob(image.data)
+    assert (windowed.u, windowed.v, windowed.area) == (whole.u, whole.v, whole.area)
+    assert detect_blob(image.data, window=(125, 300, 160, 360)) is None  # cut by the window
+
+
 @pytest.mark.parametrize(
     "overrides,message",
     [
+        (dict(search_window_px=-1), "search_window_px must be an integer >= 0"),
         (dict(period_s=0.0), "period_s must be > 0"),
         (dict(scale_px_per_m=-400.0), "scale_px_per_m must be > 0"),
         (dict(principal_point_px=(1.0,)), "principal_point_px must be two finite numbers"),

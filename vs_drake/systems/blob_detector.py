@@ -37,20 +37,52 @@ class Detection:
     u: float = math.nan  # column
     v: float = math.nan  # row
     area: float = 0.0
+    box: tuple[int, int, int, int] = (0, 0, 0, 0)  # u0, v0, u1, v1 (exclusive)
 
 
 def detect_blob(
-    rgb: np.ndarray, colour: HsvRange = RED_MARKER, *, min_area_px: float = 20.0
-) -> Detection:
+    rgb: np.ndarray,
+    colour: HsvRange = RED_MARKER,
+    *,
+    min_area_px: float = 20.0,
+    window: tuple[int, int, int, int] | None = None,
+) -> Detection | None:
     """Segments ``colour`` in HSV, opens the mask (3×3), returns the largest blob's moments.
 
     ``rgb`` is an H×W×3 (or ×4, alpha ignored) uint8 array. The centroid is
-    m10/m00, m01/m00 of the blob's binary mask, with pixel (i, j) centred at (i, j) —
-    the convention of Drake's CameraInfo, whose principal point for W×H is at
-    ((W − 1)/2, (H − 1)/2).
+    m10/m00, m01/m00 of the blob's binary mask, with pixel (i, j) centred at (i, j)
+    (OpenCV's convention; see :mod:`vs_drake.vision` for Drake's).
+
+    ``window`` = (u0, v0, u1, v1) searches only columns u0…u1−1 and rows v0…v1−1 (a
+    tracking window); if the blob found there touches a window edge that is not an
+    image edge it may extend beyond it, and None is returned so the caller can search
+    the whole image.
     """
     if rgb.ndim != 3 or rgb.shape[2] not in (3, 4) or rgb.dtype != np.uint8:
         raise ValueError(f"image must be H×W×3 or ×4 uint8, got {rgb.shape} {rgb.dtype}")
+    if window is not None:
+        height, width = rgb.shape[:2]
+        u0, v0 = max(0, window[0]), max(0, window[1])
+        u1, v1 = min(width, window[2]), min(height, window[3])
+        found = detect_blob(rgb[v0:v1, u0:u1], colour, min_area_px=min_area_px)
+        if found.found:
+            left, top, right, bottom = found.box
+            cut = (
+                left == 0 < u0,
+                top == 0 < v0,
+                right == u1 - u0 < width - u0,
+                bottom == v1 - v0 < height - v0,
+            )
+            if any(cut):
+                return None
+            return Detection(
+                True,
+                u0 + found.u,
+                v0 + found.v,
+                found.area,
+                (u0 + left, v0 + top, u0 + right, v0 + bottom),
+            )
+        return found
     if rgb.shape[2] == 4:
         rgb = cv2.cvtColor(rgb, cv2.COLOR_RGBA2RGB)
     hsv = cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2HSV)
@@ -80,6 +112,7 @@ def detect_blob(
         x + moments["m10"] / moments["m00"],
         y + moments["m01"] / moments["m00"],
         moments["m00"],
+        (x, y, x + w, y + h),
     )
 
 
@@ -101,6 +134,12 @@ class BlobDetector(LeafSystem):
     world X). The outputs at t_k, before that instant's update, are those of image k:
     the :class:`~vs_drake.systems.camera_delay.CameraDelay` downstream then counts d
     frames of acquisition + processing.
+
+    Search: with ``search_window_px`` = w > 0 each image is first searched in the
+    (2w + 1)-pixel square around the previous frame's centroid (a tracking window, as
+    real-time trackers do; 25× less work at 640×480), and in the whole image when the
+    window holds no blob or its blob touches the window's edge; w = 0 searches the
+    whole image every frame. With one marker in view both give the same centroid.
 
     Real-world effects, seeded and off by default, drawn from (seed, k) so that a run
     is reproducible: Gaussian noise of ``pixel_noise_std_px`` on the centroid; each
@@ -126,7 +165,8 @@ class BlobDetector(LeafSystem):
         scale_px_per_m: s.
         colour: the marker's HSV range.
         min_area_px: smallest blob taken as the marker.
-        pixel_noise_std_px, frame_drop_probability, occlusions_s, seed: as above.
+        pixel_noise_std_px, frame_drop_probability, occlusions_s, seed,
+        search_window_px: as above.
     """
 
     def __init__(
@@ -141,6 +181,7 @@ class BlobDetector(LeafSystem):
         frame_drop_probability: float = 0.0,
         occlusions_s: Sequence[Sequence[float]] = (),
         seed: int = 0,
+        search_window_px: int = 64,
     ):
         super().__init__()
         self._period_s = check_period("period_s", period_s)
@@ -169,10 +210,19 @@ class BlobDetector(LeafSystem):
         self._occlusions = windows
         self._seed = int(seed)
 
+        if (
+            isinstance(search_window_px, bool)
+            or not isinstance(search_window_px, int)
+            or (search_window_px < 0)
+        ):
+            raise ValueError(f"search_window_px must be an integer >= 0, got {search_window_px!r}")
+        self._window = search_window_px
+
         self._image_port = self.DeclareAbstractInputPort(
             "color_image", AbstractValue.Make(ImageRgba8U())
         )
         self._held = self.DeclareDiscreteState(2)  # last valid Δx (m)
+        self._last_centroid = self.DeclareDiscreteState([math.nan, math.nan])  # px
         self.DeclarePeriodicDiscreteUpdateEvent(self._period_s, 0.0, self._update)
         # One detection per image, shared by the four outputs and the update.
         self._detection_cache = self.DeclareCacheEntry(
@@ -229,8 +279,17 @@ class BlobDetector(LeafSystem):
         if lost:
             value.set_value(Detection(False))
             return
-        image = self._image_port.Eval(context)
-        detection = detect_blob(image.data, self._colour, min_area_px=self._min_area)
+        pixels = self._image_port.Eval(context).data
+        detection = None
+        last_u, last_v = context.get_discrete_state(self._last_centroid).get_value()
+        if self._window and math.isfinite(last_u):
+            u, v, half = int(round(last_u)), int(round(last_v)), self._window
+            window = (u - half, v - half, u + half + 1, v + half + 1)
+            detection = detect_blob(pixels, self._colour, min_area_px=self._min_area, window=window)
+            if detection is not None and not detection.found:
+                detection = None  # lost from the window: look everywhere
+        if detection is None:
+            detection = detect_blob(pixels, self._colour, min_area_px=self._min_area)
         if detection.found and self._noise > 0:
             du, dv = rng.normal(0.0, self._noise, size=2)
             detection = Detection(True, detection.u + du, detection.v + dv, detection.area)
@@ -245,5 +304,6 @@ class BlobDetector(LeafSystem):
 
     def _update(self, context, discrete_state):
         detection = self._detection(context)
+        discrete_state.set_value(self._last_centroid, [detection.u, detection.v])
         if detection.found:
             discrete_state.set_value(self._held, self.to_metres(detection.u, detection.v))
