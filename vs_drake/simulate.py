@@ -7,16 +7,18 @@ import math
 import os
 import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from pydrake.systems.analysis import Simulator
-from pydrake.systems.framework import DiagramBuilder, EventStatus
-from pydrake.systems.primitives import LogVectorOutput
+from pydrake.systems.analysis import Simulator, SimulatorStatus
+from pydrake.systems.framework import DiagramBuilder, PortDataType
+from pydrake.systems.primitives import AffineSystem, LogVectorOutput, Multiplexer
 
-from vs_drake.builder import LOGGED_OUTPUTS, build_diagram
+from vs_drake.builder import build_diagram
 from vs_drake.scenario import Scenario
+from vs_drake.systems.divergence_guard import DivergenceGuard
+from vs_drake.systems.frame_tap import FrameTap
 
 __all__ = ["SimulationResult", "simulate", "write_csv", "CSV_COLUMNS", "DIVERGENCE_LIMIT_M"]
 
@@ -26,7 +28,11 @@ CSV_COLUMNS = ("t", "x_t", "x_r", "dx", "dx_ref", "u")
 
 @dataclass
 class SimulationResult:
-    """Samples at t_k = k·T_h, k = 0 … (to t_final, or to the divergence)."""
+    """Samples at t_k = k·T_h, k = 0 … (to t_final, or to the divergence).
+
+    Signals are 1-D arrays (samples,) for a single-axis scenario and 2-D arrays
+    (samples, axes) — axes X, Y — for the Cartesian experiment.
+    """
 
     scenario: Scenario
     t: np.ndarray  # s
@@ -38,6 +44,7 @@ class SimulationResult:
     predicted_target: np.ndarray  # m, x̂_t(k)
     diverged_at: float | None  # s, first time |x_r| > limit or non-finite; None if not
     wall_time_s: float
+    extras: dict = field(default_factory=dict)  # other logged outputs (robot_velocity, …)
 
     @property
     def dx(self) -> np.ndarray:
@@ -57,6 +64,16 @@ class SimulationResult:
     def real_time_factor(self) -> float:
         simulated = self.t[-1] if self.t.size else 0.0
         return simulated / self.wall_time_s if self.wall_time_s > 0 else math.inf
+
+    def target_lost_intervals(self) -> list[tuple[float, float]]:
+        """[(first, last)] sample times of each run of frames without the marker."""
+        valid = self.extras.get("valid")
+        if valid is None:
+            return []
+        lost = np.concatenate([[False], np.asarray(valid).reshape(-1) < 0.5, [False]])
+        edges = np.flatnonzero(np.diff(lost.astype(int)))
+        starts, ends = edges[::2], edges[1::2]
+        return [(float(self.t[a]), float(self.t[b - 1])) for a, b in zip(starts, ends, strict=True)]
 
     def max_abs_error(self, last_s: float = 5.0) -> float:
         """max |Δx − Δx_Ref| over the last ``last_s`` seconds of the run (nan if diverged)."""
@@ -82,75 +99,149 @@ class SimulationResult:
         return float(amplitude) if np.ndim(amplitude) == 0 else amplitude
 
 
+_SIGNALS = {  # SimulationResult field: diagram output
+    "x_t": "target_position",
+    "x_r": "robot_position",
+    "dx_ref": "dx_ref",
+    "u": "velocity_command",
+    "delayed_measurement": "delayed_measurement",
+    "predicted_target": "predicted_target_position",
+}
+
+
 def simulate(
-    scenario: Scenario, *, divergence_limit_m: float = DIVERGENCE_LIMIT_M
+    scenario: Scenario,
+    *,
+    divergence_limit_m: float = DIVERGENCE_LIMIT_M,
+    meshcat=None,
+    on_frame=None,
+    frame_every: int = 1,
 ) -> SimulationResult:
     """Simulates ``scenario`` from 0 to its t_final with Drake's Simulator.
 
-    Every logged sample is read at t_k before the discrete updates of t_k, i.e. the
-    step-k values of the difference equations. A run whose robot position leaves
-    ±``divergence_limit_m`` or becomes non-finite stops there (Simulator monitor) and
-    keeps the samples so far; ``diverged_at`` says when.
+    Every vector output of the scenario's diagram is logged at t_k before the discrete
+    updates of t_k, i.e. the step-k values of the difference equations. A run whose
+    robot position leaves ±``divergence_limit_m`` or becomes non-finite stops at that
+    kinematic instant (:class:`~vs_drake.systems.divergence_guard.DivergenceGuard`) and
+    keeps the samples so far, that one included; ``diverged_at`` says when.
+
+    ``meshcat``: a pydrake Meshcat to record the run into (scenarios with geometry,
+    robot cartesian_urdf); afterwards ``meshcat.StaticHtml()`` is a self-contained replay.
+
+    ``on_frame``: with a camera (``camera: rendered | synthetic``), called with every
+    ``frame_every``-th :class:`~vs_drake.systems.frame_tap.CameraFrame` as the run goes.
     """
     periods = scenario.periods()
     builder = DiagramBuilder()
     loop = builder.AddNamedSystem("loop", build_diagram(scenario))
+    ports = [loop.get_output_port(i) for i in range(loop.num_output_ports())]
     loggers = {
-        name: LogVectorOutput(loop.GetOutputPort(name), builder, periods.kinematic_s)
-        for name in LOGGED_OUTPUTS
+        port.get_name(): LogVectorOutput(port, builder, periods.kinematic_s)
+        for port in ports
+        if port.get_data_type() == PortDataType.kVectorValued
     }
+    guard = builder.AddNamedSystem(
+        "divergence_guard",
+        DivergenceGuard(
+            period_s=periods.kinematic_s, limit_m=divergence_limit_m, size=scenario.num_axes
+        ),
+    )
+    builder.Connect(loop.GetOutputPort("robot_position"), guard.get_input_port())
+    visualizer = _add_meshcat(builder, loop, meshcat, periods.kinematic_s) if meshcat else None
+    if on_frame is not None:
+        _add_frame_tap(builder, loop, on_frame, frame_every, periods.kinematic_s)
     diagram = builder.Build()
     simulator = Simulator(diagram)
+    if scenario.robot == "cartesian_urdf":
+        from vs_drake.cartesian_experiment import configure_simulator
+
+        configure_simulator(simulator, scenario)
     root_context = simulator.get_mutable_context()
-    loop_context = loop.GetMyContextFromRoot(root_context)
-    robot_position = loop.GetOutputPort("robot_position")
-    diverged_at: list[float] = []
-
-    succeeded = EventStatus.Succeeded()
-
-    def monitor(context):
-        # Plain comparisons: NaN fails them, and numpy reductions would cost more than
-        # the rest of a fast step.
-        if all(
-            -divergence_limit_m <= x <= divergence_limit_m
-            for x in robot_position.Eval(loop_context)
-        ):
-            return succeeded
-        diverged_at.append(context.get_time())
-        return EventStatus.ReachedTermination(diagram, "diverged")
-
-    simulator.set_monitor(monitor)
     t_end = (periods.num_samples(scenario.t_final) - 1) * periods.kinematic_s
     start = time.perf_counter()
-    simulator.Initialize()
-    if not diverged_at:
-        simulator.AdvanceTo(t_end)
+    status = simulator.Initialize()
+    if visualizer is not None:
+        visualizer.StartRecording(False)
+    if status.reason() != SimulatorStatus.ReturnReason.kReachedTerminationCondition:
+        status = simulator.AdvanceTo(t_end)
     wall = time.perf_counter() - start
+    if visualizer is not None:
+        visualizer.StopRecording()
+        visualizer.PublishRecording()
+    diverged = status.reason() == SimulatorStatus.ReturnReason.kReachedTerminationCondition
 
     logs = {name: logger.FindLog(root_context) for name, logger in loggers.items()}
-    t = logs["robot_position"].sample_times().copy()
+    single_axis = scenario.num_axes == 1
 
-    def row(name):
-        return logs[name].data()[0].copy()
+    def samples(name):
+        data = logs[name].data()
+        return data[0].copy() if single_axis and data.shape[0] == 1 else data.T.copy()
 
+    signals = {key: samples(port) for key, port in _SIGNALS.items()}
+    extras = {name: samples(name) for name in logs if name not in _SIGNALS.values()}
     return SimulationResult(
         scenario=scenario,
-        t=t,
-        x_t=row("target_position"),
-        x_r=row("robot_position"),
-        dx_ref=row("dx_ref"),
-        u=row("velocity_command"),
-        delayed_measurement=row("delayed_measurement"),
-        predicted_target=row("predicted_target_position"),
-        diverged_at=diverged_at[0] if diverged_at else None,
+        t=logs["robot_position"].sample_times().copy(),
+        diverged_at=root_context.get_time() if diverged else None,
         wall_time_s=wall,
+        extras=extras,
+        **signals,
     )
 
 
+def _add_meshcat(builder, loop, meshcat, period_s):
+    if not loop.HasOutputPort("query_object"):
+        raise ValueError("this scenario has no geometry to show (robot cartesian_urdf has)")
+    from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
+
+    meshcat.Delete()
+    params = MeshcatVisualizerParams(publish_period=period_s)
+    return MeshcatVisualizer.AddToBuilder(
+        builder, loop.GetOutputPort("query_object"), meshcat, params
+    )
+
+
+def _add_frame_tap(builder, loop, on_frame, every, period_s):
+    if not loop.HasOutputPort("color_image"):
+        raise ValueError("this scenario has no camera images (camera: rendered | synthetic has)")
+    detector = loop.GetSubsystemByName("blob_detector")
+    # The marker's true pixel: the detector's calibration applied to the true Δx.
+    to_pixels = detector.pixels_of_offset_matrix()
+    true_px = builder.AddNamedSystem(
+        "true_marker_pixels", AffineSystem(D=to_pixels[:, 1:], y0=to_pixels[:, 0])
+    )
+    offset = builder.AddNamedSystem("marker_offset", Multiplexer([2, 2]))
+    builder.Connect(loop.GetOutputPort("target_position"), offset.get_input_port(0))
+    builder.Connect(loop.GetOutputPort("robot_position"), offset.get_input_port(1))
+    builder.Connect(offset.get_output_port(), true_px.get_input_port())
+    tap = builder.AddNamedSystem(
+        "frame_tap", FrameTap(period_s=period_s, callback=on_frame, every=every)
+    )
+    builder.Connect(loop.GetOutputPort("color_image"), tap.GetInputPort("color_image"))
+    builder.Connect(loop.GetOutputPort("centroid_px"), tap.GetInputPort("centroid_px"))
+    builder.Connect(loop.GetOutputPort("valid"), tap.GetInputPort("valid"))
+    builder.Connect(true_px.get_output_port(), tap.GetInputPort("true_px"))
+
+
 def write_csv(result: SimulationResult, path: str | Path) -> None:
-    """Writes ``t,x_t,x_r,dx,dx_ref,u``, one row per T_h sample, atomically."""
-    columns = (result.t, result.x_t, result.x_r, result.dx, result.dx_ref, result.u)
-    write_rows_atomically(path, CSV_COLUMNS, zip(*columns, strict=True))
+    """One row per T_h sample, written atomically.
+
+    Single axis: ``t,x_t,x_r,dx,dx_ref,u``. Several axes: ``t`` then, per axis a (x, y),
+    ``x_t_a,x_r_a,dx_a,dx_ref_a,u_a``; with a camera, then ``u_px,v_px,valid``.
+    """
+    names = ("x_t", "x_r", "dx", "dx_ref", "u")
+    signals = [result.x_t, result.x_r, result.dx, result.dx_ref, result.u]
+    if result.x_r.ndim == 1:
+        header, columns = list(CSV_COLUMNS), [result.t, *signals]
+    else:
+        axes = result.scenario.axis_names
+        header = ["t"] + [f"{name}_{axis}" for axis in axes for name in names]
+        columns = [result.t] + [signal[:, a] for a in range(len(axes)) for signal in signals]
+    if "centroid_px" in result.extras:  # the camera's view: centroid (NaN when lost), flag
+        centroid = result.extras["centroid_px"]
+        header += ["u_px", "v_px", "valid"]
+        columns += [centroid[:, 0], centroid[:, 1], result.extras["valid"].reshape(-1)]
+    write_rows_atomically(path, header, zip(*columns, strict=True))
 
 
 def write_rows_atomically(path: str | Path, header, rows) -> None:
