@@ -73,7 +73,7 @@ def run(out_dir: Path, quick: bool = False) -> list[dict]:
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = _paper_limit_rows() + _fig6_rows() + _proposition_rows() + _ideal_framework_rows()
     points = SIMULATED_POINTS[:1] if quick else SIMULATED_POINTS
-    simulated, simulated_rows = _simulated_limits(points, samples=400 if quick else 1000)
+    simulated, simulated_rows = _simulated_limits(points, samples=400 if quick else 600)
     amplitudes, amplitude_rows = _simulated_amplitudes(("fig6d",) if quick else ("fig5a", "fig6d"))
     _plot(out_dir / "stability.png", simulated, amplitudes)
     return rows + simulated_rows + amplitude_rows
@@ -237,7 +237,7 @@ def _simulated_limits(points, *, samples: int):
         analytic = k_max(scheme, Th=TH, d=d, n=n, robot=robot)
         # Start 3 % below the analytic value so that neither end of the bracket is it.
         limit = simulated_gain_limit(
-            scenario, k_guess=0.97 * analytic, bracket_factor=1.05, rel_tol=1e-3, samples=samples
+            scenario, k_guess=0.97 * analytic, bracket_factor=1.05, rel_tol=2e-3, samples=samples
         )
         difference = limit.estimate / analytic - 1
         results.append((panel, scheme, d if panel == "d" else n, limit.estimate * TH))
