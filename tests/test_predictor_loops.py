@@ -244,3 +244,15 @@ def test_rms_summaries_of_a_run():
     assert 0 < result.rms_error(5.0) <= result.max_abs_error(5.0)
     diverged = simulate(load_scenario("fig5d", ["scheme=corke", "predictor=kalman_cv"]))
     assert diverged.diverged and math.isnan(diverged.rms_prediction_error())
+
+
+def test_predictors_coast_through_an_occlusion_of_the_synthetic_camera():
+    """The camera loses the marker for 8 frames: the prediction coasts, then recovers."""
+    overrides = ["t_final=5", "camera=synthetic", "vision.occlusions_s=[[2, 2.3]]"]
+    result = simulate(load_scenario("fig11", ["predictor=kalman_ca", *overrides]))
+    assert result.target_lost_intervals() == [(2.0, pytest.approx(2.28))]
+    assert not result.diverged
+    gap = (result.t >= 2.0) & (result.t <= 2.5)
+    coasting = np.max(np.abs(result.prediction_error[gap]))
+    assert 0.005 < coasting < 0.1  # m: off the circle while unseen, but not lost
+    assert np.max(np.abs(result.prediction_error[result.t >= 4.0])) < 0.01

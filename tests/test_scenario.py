@@ -95,7 +95,7 @@ def test_a_file_is_loaded_and_overridden(tmp_path):
         ("K", "--set: expected key=value, got 'K'"),
         ("low_level_numerator=[1, 2, 3, 4]", "low_level_numerator: must not have a higher degree"),
         ("low_level_denominator=[0, 1]", "low_level_denominator: must have a non-zero leading"),
-        ("K=[]", "K: expected at least one value"),
+        ("K=[]", "K: expected at least one value, got []"),
         ("predictor=oracle", "predictor: must be one of perfect | extrapolation | alpha_beta"),
         (
             "predictor_options.nope=1",
@@ -161,6 +161,13 @@ def test_predictor_options_from_a_file_and_dotted_overrides(tmp_path):
     assert s.replace(K=[3.0]).predictor_options == options
     whole = load_scenario(path, ["predictor_options={alpha: 0.3, beta: 0.05}"])
     assert whole.predictor_options.measurement_std_m == 0.001  # a mapping replaces the group
+
+
+def test_camera_noise_is_for_the_geometric_camera():
+    overrides = ["robot=cartesian_urdf", "target=turntable", "camera=synthetic", "K=3"]
+    with pytest.raises(ScenarioError, match="camera_noise_std: applies to camera: geometric"):
+        load_scenario(None, [*overrides, "camera_noise_std=0.001"])
+    assert load_scenario(None, overrides).camera_noise_std == 0.0
 
 
 def test_defaults_keep_the_perfect_predictor_and_no_noise():
