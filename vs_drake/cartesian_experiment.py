@@ -49,6 +49,7 @@ from vs_drake.vision import add_camera
 __all__ = [
     "build_cartesian_diagram",
     "configure_simulator",
+    "travel_limits",
     "simulate_velocity_step",
     "VelocityStep",
     "CARTESIAN_OUTPUTS",
@@ -162,6 +163,19 @@ def build_cartesian_diagram(scenario) -> Diagram:
     diagram = builder.Build()
     diagram.set_name(f"turntable_experiment_{scenario.scheme}")
     return diagram
+
+
+def travel_limits(diagram, scenario) -> np.ndarray:
+    """|x_r| bounds of the X and Y axes (m): the smaller end of each joint's travel.
+
+    The continuous plant does not enforce joint limits; a run that leaves them has
+    driven the real robot into its end stops, which simulate() reports as divergence.
+    """
+    plant = diagram.GetSubsystemByName("plant")
+    joints = [plant.GetJointByName(name) for name in scenario.cartesian.gantry_joints[:2]]
+    return np.array(
+        [min(-j.position_lower_limits()[0], j.position_upper_limits()[0]) for j in joints]
+    )
 
 
 def configure_simulator(simulator: Simulator, scenario) -> None:

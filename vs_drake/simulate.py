@@ -142,9 +142,11 @@ def simulate(
 
     Every vector output of the scenario's diagram is logged at t_k before the discrete
     updates of t_k, i.e. the step-k values of the difference equations. A run whose
-    robot position leaves ±``divergence_limit_m`` or becomes non-finite stops at that
-    kinematic instant (:class:`~vs_drake.systems.divergence_guard.DivergenceGuard`) and
-    keeps the samples so far, that one included; ``diverged_at`` says when.
+    robot position leaves ±``divergence_limit_m`` (and, for the Cartesian robot, the
+    travel of its X and Y joints: the real machine would hit its end stops) or becomes
+    non-finite stops at that kinematic instant
+    (:class:`~vs_drake.systems.divergence_guard.DivergenceGuard`) and keeps the samples
+    so far, that one included; ``diverged_at`` says when.
 
     ``meshcat``: a pydrake Meshcat to record the run into (scenarios with geometry,
     robot cartesian_urdf); afterwards ``meshcat.StaticHtml()`` is a self-contained replay.
@@ -161,11 +163,14 @@ def simulate(
         for port in ports
         if port.get_data_type() == PortDataType.kVectorValued
     }
+    limits = np.full(scenario.num_axes, divergence_limit_m)
+    if scenario.robot == "cartesian_urdf":
+        from vs_drake.cartesian_experiment import travel_limits
+
+        limits = np.minimum(limits, travel_limits(loop, scenario))
     guard = builder.AddNamedSystem(
         "divergence_guard",
-        DivergenceGuard(
-            period_s=periods.kinematic_s, limit_m=divergence_limit_m, size=scenario.num_axes
-        ),
+        DivergenceGuard(period_s=periods.kinematic_s, limit_m=limits, size=scenario.num_axes),
     )
     builder.Connect(loop.GetOutputPort("robot_position"), guard.get_input_port())
     visualizer = _add_meshcat(builder, loop, meshcat, periods.kinematic_s) if meshcat else None

@@ -44,8 +44,20 @@ def test_bounded_run_reaches_the_end():
     assert np.isfinite(time)
 
 
+def test_per_axis_limits():
+    builder = DiagramBuilder()
+    source = builder.AddSystem(ExpressionSource(expressions=["t", "0.5*t"]))
+    guard = builder.AddSystem(DivergenceGuard(period_s=0.04, limit_m=[10.0, 0.5], size=2))
+    builder.Connect(source.get_output_port(), guard.get_input_port())
+    simulator = Simulator(builder.Build())
+    simulator.AdvanceTo(5.0)
+    assert simulator.get_context().get_time() == pytest.approx(1.04)  # Y passes 0.5 first
+
+
 def test_bad_arguments():
     with pytest.raises(ValueError, match="limit_m must be > 0"):
         DivergenceGuard(period_s=0.04, limit_m=0.0)
+    with pytest.raises(ValueError, match="limit_m must be a number or 2 numbers"):
+        DivergenceGuard(period_s=0.04, limit_m=[1.0, 2.0, 3.0], size=2)
     with pytest.raises(ValueError, match="period_s must be > 0"):
         DivergenceGuard(period_s=-1.0, limit_m=1.0)

@@ -1,6 +1,6 @@
 """One module per reproduced paper figure, each with ``run(out_dir, quick=False) -> rows``."""
 
-from vs_drake.figures import fig5, fig6, fig7, fig10, fig11, fig12, stability
+from vs_drake.figures import fig5, fig6, fig7, fig10, fig11, fig12, fig13, predictors, stability
 
 FIGURES = {
     "fig5": fig5,
@@ -9,6 +9,8 @@ FIGURES = {
     "fig10": fig10,
     "fig11": fig11,
     "fig12": fig12,
+    "fig13": fig13,
+    "predictors": predictors,
     "stability": stability,
 }
 

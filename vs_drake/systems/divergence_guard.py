@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from pydrake.systems.framework import EventStatus, LeafSystem
 
-from vs_drake.validation import check_period, check_size
+from vs_drake.validation import check_axis_vector, check_period, check_size
 
 __all__ = ["DivergenceGuard"]
 
 
 class DivergenceGuard(LeafSystem):
-    """At every t_k = k·T_h, stops the Simulator if any |x_r| > limit or x_r is not finite.
+    """At every t_k = k·T_h, stops the Simulator if any |x_r| > its limit or is not finite.
 
     A periodic publish event returning ``EventStatus.ReachedTermination``: the
     Simulator ends ``AdvanceTo`` at that instant, after the instant's other publishes
@@ -25,20 +25,21 @@ class DivergenceGuard(LeafSystem):
 
     Args:
         period_s: T_h (s).
-        limit_m: the bound on |x_r| (m), > 0.
+        limit_m: the bound on |x_r| (m), > 0: one number, or one per axis.
         size: number of axes.
     """
 
     def __init__(self, *, period_s: float, limit_m: float, size: int = 1):
         super().__init__()
         period = check_period("period_s", period_s)
-        self._limit = check_period("limit_m", limit_m)
-        self._position_port = self.DeclareVectorInputPort("position", check_size(size))
+        size = check_size(size)
+        self._limits = check_axis_vector("limit_m", limit_m, size, positive=True).tolist()
+        self._position_port = self.DeclareVectorInputPort("position", size)
         self.DeclarePeriodicPublishEvent(period, 0.0, self._check)
 
     def _check(self, context):
-        limit = self._limit
+        positions = self._position_port.Eval(context)
         # Plain comparisons: NaN fails them.
-        if all(-limit <= x <= limit for x in self._position_port.Eval(context)):
+        if all(-b <= x <= b for x, b in zip(positions, self._limits, strict=True)):
             return EventStatus.Succeeded()
         return EventStatus.ReachedTermination(self, "diverged")
