@@ -160,3 +160,10 @@ def test_scenarios_lists_the_packaged_ones():
     completed = run_cli("scenarios")
     assert completed.returncode == 0
     assert "fig6c" in completed.stdout and "Fig. 6c" in completed.stdout
+
+
+def test_help_lists_every_figure():
+    from vs_drake.cli import FIGURE_NAMES
+    from vs_drake.figures import FIGURES
+
+    assert tuple(FIGURES) == FIGURE_NAMES

@@ -31,8 +31,19 @@ def test_perfect_predictor_kinematic_framework_ignores_the_delay():
     """Section 6.2: "under the kinematic framework the proposed control scheme should
     never be unstable, regardless of the value of the vision system delay d"."""
     runs = [
-        simulate(load_scenario(None, ["robot=integrator", "K=3", f"d={d}", "x_r0=0.177",
-                                      "target=0.177*cos(2*pi/2.5*t)", "t_final=10"]))
+        simulate(
+            load_scenario(
+                None,
+                [
+                    "robot=integrator",
+                    "K=3",
+                    f"d={d}",
+                    "x_r0=0.177",
+                    "target=0.177*cos(2*pi/2.5*t)",
+                    "t_final=10",
+                ],
+            )
+        )
         for d in (2, 14, 40)
     ]
     for run in runs[1:]:

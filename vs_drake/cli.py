@@ -16,6 +16,18 @@ from pathlib import Path
 __all__ = ["main"]
 
 EXIT_USAGE = 2
+# The names of vs_drake.figures.FIGURES, listed here so that --help does not import Drake.
+FIGURE_NAMES = (
+    "fig5",
+    "fig6",
+    "fig7",
+    "fig10",
+    "fig11",
+    "fig12",
+    "fig13",
+    "predictors",
+    "stability",
+)
 
 
 class UsageError(Exception):
@@ -85,15 +97,15 @@ def _parser() -> argparse.ArgumentParser:
         "reproduce",
         help="reproduce the paper's figures and a summary of its claims",
         description="Simulate the paper's figures, write <figure>.png and summary.csv"
-        " (one row per panel and scheme: stability verdict, max |error| over the last 5 s,"
-        " the claim it checks and whether it reproduced).",
+        " (one row per panel and scheme: stability verdict, the measured errors, the claim"
+        " it checks and whether it reproduced). 'all' takes a minute or two on two cores.",
     )
     reproduce.add_argument(
         "figures",
         nargs="*",
         default=["all"],
         metavar="FIGURE",
-        help="fig5 fig6 fig7 stability or all",
+        help=f"{' '.join(FIGURE_NAMES)} or all (default)",
     )
     reproduce.add_argument("--out", default="out", metavar="DIR", help="output folder (./out)")
     reproduce.add_argument("--quick", action="store_true", help="short runs, for smoke tests")

@@ -140,6 +140,21 @@ def _plot(table, predictors, delays, path: Path) -> None:
             runs = [table[(predictor, scheme, d, noise)] for d in delays]
             axes[0][column].plot(delays, [r.tracking_rms_m for r in runs], **style)
             axes[1][column].plot(delays, [max(r.prediction_rms_m, 1e-6) for r in runs], **style)
+        left = [
+            f"{p} d={d}"
+            for p in predictors
+            for d in delays
+            if table[(p, scheme, d, noise)].diverged_at is not None
+        ]
+        if left:
+            axes[0][column].text(
+                0.02,
+                0.98,
+                "left the travel (not drawn):\n" + "\n".join(left),
+                transform=axes[0][column].transAxes,
+                fontsize=6,
+                va="top",
+            )
         axes[0][column].set_title(f"{scheme}, pixel noise {noise:g} px", fontsize=9)
         axes[1][column].set_xlabel("d (frames of 40 ms)")
         for row in range(2):
