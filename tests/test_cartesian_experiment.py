@@ -1,11 +1,10 @@
 """The Section 6 experiment diagram: integration accuracy, Figs. 10–12, CSV and replay."""
 
 import csv
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_runner import run_cli
 
 from vs_drake.cartesian_experiment import simulate_velocity_step
 from vs_drake.figures import fig11, fig12
@@ -80,23 +79,8 @@ def test_figure_modules_write_their_pngs(tmp_path):
 
 def test_cli_writes_per_axis_csv_and_a_meshcat_replay(tmp_path):
     out, html = tmp_path / "run.csv", tmp_path / "replay.html"
-    completed = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "vs_drake.cli",
-            "simulate",
-            "fig11",
-            "--set",
-            "t_final=1",
-            "--csv",
-            str(out),
-            "--meshcat-html",
-            str(html),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
+    completed = run_cli(
+        "simulate", "fig11", "--set", "t_final=1", "--csv", str(out), "--meshcat-html", str(html)
     )
     assert completed.returncode == 0, completed.stderr
     rows = list(csv.reader(out.open()))
@@ -113,20 +97,7 @@ def test_cli_writes_per_axis_csv_and_a_meshcat_replay(tmp_path):
 
 
 def test_meshcat_replay_needs_geometry(tmp_path):
-    completed = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "vs_drake.cli",
-            "simulate",
-            "fig6c",
-            "--meshcat-html",
-            str(tmp_path / "x.html"),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    completed = run_cli("simulate", "fig6c", "--meshcat-html", str(tmp_path / "x.html"))
     assert completed.returncode == 2
     assert "--meshcat-html: robot 'transfer_function' has no geometry" in completed.stderr
     assert list(tmp_path.iterdir()) == []

@@ -2,26 +2,15 @@
 
 import csv
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_runner import run_cli
 
 from vs_drake.analysis import k_max
 from vs_drake.cli import main
 from vs_drake.scenario import load_scenario
 from vs_drake.simulate import CSV_COLUMNS, simulate
-
-
-def run_cli(*args, cwd=None):
-    return subprocess.run(
-        [sys.executable, "-m", "vs_drake.cli", *args],
-        capture_output=True,
-        text=True,
-        cwd=cwd,
-        timeout=300,
-    )
 
 
 def test_help_lists_the_commands():

@@ -1,11 +1,10 @@
 """The camera chain of Section 6: calibration, rendered vs synthetic vs projected, tracking."""
 
 import csv
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from cli_runner import run_cli
 
 from vs_drake.figures.turntable_panels import turntable_metrics
 from vs_drake.scenario import load_scenario
@@ -87,31 +86,23 @@ def test_marker_out_of_view_is_reported_and_the_run_goes_on():
 
 def test_cli_writes_frames_video_and_camera_columns(tmp_path):
     frames, video, out = tmp_path / "frames", tmp_path / "run.mp4", tmp_path / "run.csv"
-    completed = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "vs_drake.cli",
-            "simulate",
-            "fig11",
-            "--set",
-            "camera=synthetic",
-            "--set",
-            "t_final=1",
-            "--set",
-            "vision.occlusions_s=[[0.4, 0.5]]",
-            "--frames",
-            str(frames),
-            "--frame-every",
-            "5",
-            "--video",
-            str(video),
-            "--csv",
-            str(out),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
+    completed = run_cli(
+        "simulate",
+        "fig11",
+        "--set",
+        "camera=synthetic",
+        "--set",
+        "t_final=1",
+        "--set",
+        "vision.occlusions_s=[[0.4, 0.5]]",
+        "--frames",
+        str(frames),
+        "--frame-every",
+        "5",
+        "--video",
+        str(video),
+        "--csv",
+        str(out),
     )
     assert completed.returncode == 0, completed.stderr
     assert sorted(p.name for p in frames.iterdir()) == [
@@ -139,11 +130,6 @@ def test_cli_writes_frames_video_and_camera_columns(tmp_path):
 )
 def test_cli_frame_errors(tmp_path, args, message):
     args = [a.replace("FRAMES", str(tmp_path / "f")) for a in args]
-    completed = subprocess.run(
-        [sys.executable, "-m", "vs_drake.cli", "simulate", "fig11", *args],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    completed = run_cli("simulate", "fig11", *args)
     assert completed.returncode == 2 and message in completed.stderr
     assert list(tmp_path.iterdir()) == []

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from pydrake.systems.framework import Diagram, DiagramBuilder
 
-from vs_drake.kinematic_loop import add_kinematic_loop
+from vs_drake.kinematic_loop import add_kinematic_loop, export_loop_outputs
 from vs_drake.scenario import Scenario
 from vs_drake.systems.expression_source import ExpressionSource
 from vs_drake.systems.geometric_camera import GeometricCamera
@@ -28,17 +28,7 @@ from vs_drake.systems.robot_models import (
     make_transfer_function_robot,
 )
 
-__all__ = ["build_diagram", "build_robot", "LOGGED_OUTPUTS"]
-
-# Diagram outputs, all exact at the kinematic instants t_k (before that instant's updates).
-LOGGED_OUTPUTS = (
-    "target_position",  # x_t(k)
-    "robot_position",  # x_r(k)
-    "dx_ref",  # Δx_Ref(k)
-    "velocity_command",  # ẋ_rCont(k), held over [t_k, t_{k+1})
-    "delayed_measurement",  # k_v Δx(k−d)
-    "predicted_target_position",  # x̂_t(k)
-)
+__all__ = ["build_diagram", "build_robot"]
 
 
 def build_robot(scenario: Scenario) -> RobotModel:
@@ -93,16 +83,7 @@ def build_diagram(scenario: Scenario) -> Diagram:
         true_target_position=x_t,
     )
     builder.Connect(loop.velocity_command, robot.GetInputPort("velocity_command"))
-    exports = {
-        "target_position": x_t,
-        "robot_position": x_r,
-        "dx_ref": loop.dx_ref,
-        "velocity_command": loop.velocity_command,
-        "delayed_measurement": loop.delayed_measurement,
-        "predicted_target_position": loop.predicted_target_position,
-    }
-    for name in LOGGED_OUTPUTS:
-        builder.ExportOutput(exports[name], name)
+    export_loop_outputs(builder, loop, target_position=x_t, robot_position=x_r)
     diagram = builder.Build()
     diagram.set_name(f"visual_servo_{scenario.scheme}")
     return diagram

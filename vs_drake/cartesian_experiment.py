@@ -38,7 +38,7 @@ from pydrake.systems.primitives import (
 )
 
 from vs_drake.cartesian_robot import GRAVITY_MPS2, add_cartesian_plant
-from vs_drake.kinematic_loop import add_kinematic_loop
+from vs_drake.kinematic_loop import add_kinematic_loop, export_loop_outputs
 from vs_drake.systems.command_hold import CommandHold
 from vs_drake.systems.encoder import Encoder
 from vs_drake.systems.frame_positions import FramePositions
@@ -52,19 +52,7 @@ __all__ = [
     "travel_limits",
     "simulate_velocity_step",
     "VelocityStep",
-    "CARTESIAN_OUTPUTS",
 ]
-
-# Logged at every t_k, per tracking axis (X, Y).
-CARTESIAN_OUTPUTS = (
-    "target_position",
-    "robot_position",
-    "dx_ref",
-    "velocity_command",
-    "delayed_measurement",
-    "predicted_target_position",
-    "robot_velocity",
-)
 
 
 def build_cartesian_diagram(scenario) -> Diagram:
@@ -143,21 +131,16 @@ def build_cartesian_diagram(scenario) -> Diagram:
         builder, hardware, encoders, reference.get_output_port(), options, periods.low_level_s
     )
 
-    exports = {
-        "target_position": x_t,
-        "robot_position": x_r,
-        "dx_ref": loop.dx_ref,
-        "velocity_command": loop.velocity_command,
-        "delayed_measurement": loop.delayed_measurement,
-        "predicted_target_position": loop.predicted_target_position,
-        "robot_velocity": velocities.get_output_port(),
-    }
-    for name in CARTESIAN_OUTPUTS:
-        builder.ExportOutput(exports[name], name)
-    builder.ExportOutput(controller.GetOutputPort("actuator_force"), "actuator_force")
-    builder.ExportOutput(controller.GetOutputPort("estimated_velocity"), "estimated_velocity")
-    for name, port in vision_exports.items():
-        builder.ExportOutput(port, name)
+    export_loop_outputs(
+        builder,
+        loop,
+        target_position=x_t,
+        robot_position=x_r,
+        robot_velocity=velocities.get_output_port(),
+        actuator_force=controller.GetOutputPort("actuator_force"),
+        estimated_velocity=controller.GetOutputPort("estimated_velocity"),
+        **vision_exports,
+    )
     # For visualisers (Meshcat) outside this diagram.
     builder.ExportOutput(hardware.scene_graph.get_query_output_port(), "query_object")
     diagram = builder.Build()

@@ -21,7 +21,7 @@ from vs_drake.systems.camera_delay import CameraDelay
 from vs_drake.systems.expression_source import ExpressionSource
 from vs_drake.systems.kinematic_controllers import CONTROLLERS, PDController
 
-__all__ = ["KinematicLoop", "add_kinematic_loop"]
+__all__ = ["KinematicLoop", "add_kinematic_loop", "export_loop_outputs"]
 
 
 @dataclass
@@ -108,3 +108,28 @@ def add_kinematic_loop(
         delayed_measurement=delay.GetOutputPort("delayed_measurement"),
         predicted_target_position=predictor.GetOutputPort("predicted_target_position"),
     )
+
+
+def export_loop_outputs(
+    builder: DiagramBuilder,
+    loop: KinematicLoop,
+    *,
+    target_position: OutputPort,
+    robot_position: OutputPort,
+    **more: OutputPort,
+) -> None:
+    """Exports what every visual-servo diagram offers, all exact at the instants t_k:
+    ``target_position`` x_t(k), ``robot_position`` x_r(k), ``dx_ref`` Δx_Ref(k),
+    ``velocity_command`` ẋ_rCont(k) (held over [t_k, t_{k+1})), ``delayed_measurement``
+    k_v Δx(k−d) and ``predicted_target_position`` x̂_t(k) — then ``more``, by name."""
+    ports = {
+        "target_position": target_position,
+        "robot_position": robot_position,
+        "dx_ref": loop.dx_ref,
+        "velocity_command": loop.velocity_command,
+        "delayed_measurement": loop.delayed_measurement,
+        "predicted_target_position": loop.predicted_target_position,
+        **more,
+    }
+    for name, port in ports.items():
+        builder.ExportOutput(port, name)
