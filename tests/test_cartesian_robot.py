@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from pydrake.geometry import Box
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
@@ -50,10 +51,12 @@ def test_frame_size_is_the_papers():
     """1.7 m high, 2.3 m long, 1.4 m wide (Section 6.1), from the frame's visual boxes."""
     _, hw = _hardware()
     inspector = hw.scene_graph.model_inspector()
-    body = hw.plant.GetBodyByName("gantry_frame")
+    world = hw.plant.GetBodyFrameIdOrThrow(hw.plant.world_body().index())
     corners = []
-    for geometry in inspector.GetGeometries(hw.plant.GetBodyFrameIdOrThrow(body.index())):
+    for geometry in inspector.GetGeometries(world):
         shape, X = inspector.GetShape(geometry), inspector.GetPoseInFrame(geometry)
+        if not isinstance(shape, Box):
+            continue  # the turntable's stand (a cylinder) is fixed to the world too
         half = np.array([shape.width(), shape.depth(), shape.height()]) / 2
         corners += [X.translation() - half, X.translation() + half]
     extent = np.ptp(np.array(corners), axis=0)
@@ -100,6 +103,21 @@ def test_missing_names_are_reported(change, message):
     options = CartesianOptions(**change)
     with pytest.raises(CartesianModelError, match=message):
         _hardware(options)
+
+
+def test_a_model_not_attached_to_the_world_is_reported(tmp_path):
+    loose = tmp_path / "loose.urdf"
+    loose.write_text(
+        '<robot name="loose"><link name="base"><inertial><mass value="1"/>'
+        '<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>'
+        '<link name="disk"><inertial><mass value="1"/>'
+        '<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>'
+        '<joint name="turntable_joint" type="continuous"><parent link="base"/>'
+        '<child link="disk"/><axis xyz="0 0 1"/></joint><frame name="marker" link="disk"/>'
+        "</robot>"
+    )
+    with pytest.raises(CartesianModelError, match="link 'base' of 'loose' is not attached"):
+        _hardware(CartesianOptions(turntable_model=f"file://{loose}"))
 
 
 def test_scenario_validates_the_cartesian_fields():

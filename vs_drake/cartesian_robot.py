@@ -56,9 +56,13 @@ def add_cartesian_plant(builder: DiagramBuilder, options) -> CartesianPlant:
     parser.package_map().AddPackageXml(models_package_xml())
     gantry = _load(parser, options.gantry_model)
     turntable = _load(parser, options.turntable_model)
-    plant.WeldFrames(plant.world_frame(), _root_frame(plant, gantry))
-    plant.WeldFrames(plant.world_frame(), _root_frame(plant, turntable))
     plant.Finalize()
+    for body_index in plant.GetFloatingBaseBodies():
+        body = plant.get_body(body_index)
+        raise CartesianModelError(
+            f"link {body.name()!r} of {plant.GetModelInstanceName(body.model_instance())!r} is"
+            " not attached to the world: the models' fixed parts must be the link named 'world'"
+        )
 
     joints = [_joint(plant, name, gantry, "gantry_model") for name in options.gantry_joints]
     limits = []
@@ -112,11 +116,6 @@ def _load(parser: Parser, url: str):
     if len(instances) != 1:
         raise CartesianModelError(f"{url!r} must hold exactly one model, it holds {len(instances)}")
     return instances[0]
-
-
-def _root_frame(plant: MultibodyPlant, instance):
-    """The model's first link, welded to the world."""
-    return plant.get_body(plant.GetBodyIndices(instance)[0]).body_frame()
 
 
 def _joint(plant: MultibodyPlant, name: str, instance, field: str):

@@ -28,7 +28,9 @@
   <material name="dark"><color rgba="0.15 0.15 0.18 1"/></material>
   <material name="orange"><color rgba="0.95 0.5 0.1 1"/></material>
 
-  <link name="gantry_frame">
+  <!-- The fixed frame is Drake's world link: it carries the visuals of the posts and rails
+       and no mass (welded bodies would cost every dynamics evaluation for nothing). -->
+  <link name="world">
     <!-- Four posts from the floor (z = -0.6) to z = 1.0 and two 0.1 m rails on top: the
          frame is 1.7 m high overall, 2.3 m long and 1.4 m wide. -->
     <visual><origin xyz="1.1 0.65 0.2"/><geometry><box size="0.1 0.1 1.6"/></geometry><material name="steel"/></visual>
@@ -38,7 +40,6 @@
     <!-- Two X rails along the top; the bridge rides on them at z = 1.1. -->
     <visual><origin xyz="0 0.65 1.05"/><geometry><box size="2.3 0.1 0.1"/></geometry><material name="steel"/></visual>
     <visual><origin xyz="0 -0.65 1.05"/><geometry><box size="2.3 0.1 0.1"/></geometry><material name="steel"/></visual>
-    <inertial><mass value="200"/><inertia ixx="50" iyy="80" izz="100" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
 
   <link name="x_bridge">
@@ -47,7 +48,7 @@
       <inertia ixx="4.92" iyy="0.06" izz="4.94" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="x_joint" type="prismatic">
-    <parent link="gantry_frame"/><child link="x_bridge"/>
+    <parent link="world"/><child link="x_bridge"/>
     <origin xyz="0 0 1.1"/><axis xyz="1 0 0"/>
     <limit lower="-1.0" upper="1.0" effort="800" velocity="2.0"/>
     <dynamics damping="40"/>

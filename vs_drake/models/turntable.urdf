@@ -11,9 +11,9 @@
   <material name="grey"><color rgba="0.45 0.45 0.45 1"/></material>
   <material name="marker_red"><color rgba="0.9 0.1 0.1 1"/></material>
 
-  <link name="turntable_base">
+  <!-- The stand is fixed: Drake's world link, visuals only. -->
+  <link name="world">
     <visual><origin xyz="0 0 -0.33"/><geometry><cylinder radius="0.06" length="0.6"/></geometry><material name="grey"/></visual>
-    <inertial><mass value="20"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
 
   <link name="disk">
@@ -25,7 +25,7 @@
       <inertia ixx="0.047" iyy="0.047" izz="0.094" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="turntable_joint" type="continuous">
-    <parent link="turntable_base"/><child link="disk"/>
+    <parent link="world"/><child link="disk"/>
     <origin xyz="0 0 0"/><axis xyz="0 0 1"/>
   </joint>
 
