@@ -128,7 +128,7 @@ def build_cartesian_diagram(scenario) -> Diagram:
     builder.Connect(hold.get_output_port(), reference.get_input_port(0))
     builder.Connect(z_reference.get_output_port(), reference.get_input_port(1))
     controller = add_velocity_loops(
-        builder, hardware, encoders, reference.get_output_port(), options, periods.low_level_s
+        builder, hardware, reference.get_output_port(), options, periods.low_level_s
     )
 
     export_loop_outputs(
@@ -178,7 +178,7 @@ def configure_simulator(simulator: Simulator, scenario) -> None:
 
 
 def add_encoders(builder: DiagramBuilder, hardware, options):
-    """The gantry's encoders: quantised joint positions, read by both loops."""
+    """The gantry's encoders as the kinematic loop reads them: quantised joint positions."""
     encoders = builder.AddNamedSystem(
         "encoders", Encoder(num_joints=3, resolution_m=options.encoder_resolution_m)
     )
@@ -188,8 +188,11 @@ def add_encoders(builder: DiagramBuilder, hardware, options):
     return encoders
 
 
-def add_velocity_loops(builder: DiagramBuilder, hardware, encoders, reference, options, period_s):
-    """The PI velocity loops of X, Y, Z at T_s, from ``reference`` (m/s) to the actuators."""
+def add_velocity_loops(builder: DiagramBuilder, hardware, reference, options, period_s):
+    """The PI velocity loops of X, Y, Z at T_s, from ``reference`` (m/s) to the actuators.
+
+    The PI reads the joint positions and counts them with the encoders' resolution
+    itself (one system, not two Python calls, at 1 kHz)."""
     controller = builder.AddNamedSystem(
         "velocity_controller",
         VelocityPIController(
@@ -198,12 +201,17 @@ def add_velocity_loops(builder: DiagramBuilder, hardware, encoders, reference, o
             integral_gain_N_per_m=options.integral_gain_N_per_m,
             force_limit_N=hardware.force_limits_N,
             filter_time_constant_s=options.velocity_filter_time_constant_s,
+            encoder_resolution_m=options.encoder_resolution_m,
             initial_integral_N=[0.0, 0.0, hardware.z_carried_mass_kg * GRAVITY_MPS2],
             size=3,
         ),
     )
     builder.Connect(reference, controller.GetInputPort("velocity_reference"))
-    builder.Connect(encoders.get_output_port(), controller.GetInputPort("measured_position"))
+    joints = builder.AddNamedSystem(
+        "joint_positions", MatrixGain(np.hstack([np.eye(3), np.zeros((3, 3))]))
+    )
+    builder.Connect(hardware.plant.get_state_output_port(hardware.gantry), joints.get_input_port())
+    builder.Connect(joints.get_output_port(), controller.GetInputPort("joint_position"))
     builder.Connect(
         controller.GetOutputPort("actuator_force"),
         hardware.plant.get_actuation_input_port(hardware.gantry),
@@ -240,13 +248,10 @@ def simulate_velocity_step(
     period = scenario.periods().low_level_s
     builder = DiagramBuilder()
     hardware = add_cartesian_plant(builder, options)
-    encoders = add_encoders(builder, hardware, options)
     step = np.zeros(3)
     step[axis] = speed_mps
     reference = builder.AddNamedSystem("velocity_reference", ConstantVectorSource(step))
-    controller = add_velocity_loops(
-        builder, hardware, encoders, reference.get_output_port(), options, period
-    )
+    controller = add_velocity_loops(builder, hardware, reference.get_output_port(), options, period)
     gantry_state = hardware.plant.get_state_output_port(hardware.gantry)
     state_log = LogVectorOutput(gantry_state, builder, period)
     estimate_log = LogVectorOutput(controller.GetOutputPort("estimated_velocity"), builder, period)

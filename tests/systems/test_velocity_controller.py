@@ -28,11 +28,11 @@ def make(**overrides):
 def test_structure():
     pi = make(size=3)
     assert pi.GetInputPort("velocity_reference").size() == 3
-    assert pi.GetInputPort("measured_position").size() == 3
+    assert pi.GetInputPort("joint_position").size() == 3
     assert pi.GetOutputPort("actuator_force").size() == 3
     assert pi.GetOutputPort("estimated_velocity").size() == 3
     context = pi.CreateDefaultContext()
-    assert context.num_discrete_state_groups() == 3  # memory, force, velocity estimate
+    assert context.num_discrete_state_groups() == 2  # memory (with the velocity estimate), force
     # The force is state: held over [t_j, t_{j+1}), no feedthrough from the encoder.
     for i in range(pi.num_input_ports()):
         assert not pi.HasDirectFeedthrough(i, pi.GetOutputPort("actuator_force").get_index())
@@ -43,7 +43,7 @@ def test_one_update_is_the_difference_equation():
     pi = make(proportional_gain_Ns_per_m=kp, integral_gain_N_per_m=ki, filter_time_constant_s=tau)
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [0.5])
-    pi.GetInputPort("measured_position").FixValue(context, [0.1003])
+    pi.GetInputPort("joint_position").FixValue(context, [0.1003])
     # State: p(j−1) = 0.1, v_f(j−1) = 0.2, I(j−1) = 30 N, started.
     context.SetDiscreteState(0, [0.1, 0.2, 30.0, 1.0])
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
@@ -57,16 +57,16 @@ def test_one_update_is_the_difference_equation():
         update.get_vector(0).get_value(), [0.1003, v_f, integral, 1.0], rtol=1e-14
     )
     assert update.get_vector(1).get_value()[0] == pytest.approx(force, rel=1e-14)
-    assert update.get_vector(2).get_value()[0] == pytest.approx(v_f, rel=1e-14)
+    assert update.get_vector(0).get_value()[1] == pytest.approx(v_f, rel=1e-14)
 
 
 def test_first_sample_is_at_rest():
     pi = make(initial_integral_N=5.0)
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [0.0])
-    pi.GetInputPort("measured_position").FixValue(context, [3.0])  # wherever the axis is
+    pi.GetInputPort("joint_position").FixValue(context, [3.0])  # wherever the axis is
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
-    assert update.get_vector(2).get_value()[0] == 0.0  # no velocity from p(−1) = p(0)
+    assert update.get_vector(0).get_value()[1] == 0.0  # no velocity from p(−1) = p(0)
     assert update.get_vector(1).get_value()[0] == 5.0  # the preloaded integral only
 
 
@@ -74,7 +74,7 @@ def test_anti_windup_stops_the_integral_at_the_limit():
     pi = make(force_limit_N=100.0, filter_time_constant_s=0.0)
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [10.0])  # far beyond reach
-    pi.GetInputPort("measured_position").FixValue(context, [0.0])
+    pi.GetInputPort("joint_position").FixValue(context, [0.0])
     context.SetDiscreteState(0, [0.0, 0.0, 50.0, 1.0])
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
     assert update.get_vector(1).get_value()[0] == 100.0  # clamped
@@ -127,7 +127,7 @@ def test_closed_loop_on_a_mass_damper_matches_the_sampled_data_oracle_and_settle
     reference = builder.AddSystem(ConstantVectorSource([0.7]))
     position = builder.AddSystem(LinearSystem(D=[[1.0, 0.0]]))
     builder.Connect(plant.get_output_port(), position.get_input_port())
-    builder.Connect(position.get_output_port(), pi.GetInputPort("measured_position"))
+    builder.Connect(position.get_output_port(), pi.GetInputPort("joint_position"))
     builder.Connect(reference.get_output_port(), pi.GetInputPort("velocity_reference"))
     builder.Connect(pi.GetOutputPort("actuator_force"), plant.get_input_port())
     log = LogVectorOutput(plant.get_output_port(), builder, TS)
@@ -157,8 +157,23 @@ def test_closed_loop_on_a_mass_damper_matches_the_sampled_data_oracle_and_settle
             "proportional_gain_Ns_per_m must be a number or 2 numbers",
         ),
         (dict(size=0), "size must be an integer >= 1"),
+        (dict(encoder_resolution_m=-1e-6), "encoder_resolution_m must be >= 0"),
     ],
 )
 def test_bad_arguments(overrides, message):
     with pytest.raises(ValueError, match=message):
         make(**overrides)
+
+
+def test_the_encoder_is_read_with_its_resolution():
+    """p(j) = r·round(q(j)/r): a move of a third of a count is not seen, one count is."""
+    r = 1e-5
+    pi = make(encoder_resolution_m=r, filter_time_constant_s=0.0)
+    context = pi.CreateDefaultContext()
+    pi.GetInputPort("velocity_reference").FixValue(context, [0.0])
+    context.SetDiscreteState(0, [0.0, 0.0, 0.0, 1.0])
+    pi.GetInputPort("joint_position").FixValue(context, [r / 3])
+    assert pi.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).get_value()[1] == 0.0
+    pi.GetInputPort("joint_position").FixValue(context, [r])
+    velocity = pi.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).get_value()[1]
+    assert velocity == pytest.approx(r / TS)

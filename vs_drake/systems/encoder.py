@@ -8,7 +8,15 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from vs_drake.validation import check_size
 
-__all__ = ["Encoder"]
+__all__ = ["Encoder", "quantize"]
+
+
+def quantize(values, resolution_m: float) -> list[float]:
+    """r·round(q/r) for each q (r = 0: unchanged). Scalar arithmetic, for short vectors."""
+    if resolution_m <= 0:
+        return list(values)
+    r = resolution_m
+    return [r * round(q / r) for q in values]
 
 
 class Encoder(LeafSystem):
@@ -51,8 +59,5 @@ class Encoder(LeafSystem):
         )
 
     def _calc_position(self, context, output):
-        q = self._state_port.Eval(context)[: self._num_joints]
-        if self._resolution > 0:
-            r = self._resolution  # scalar arithmetic: cheaper than numpy on 3 values
-            q = [r * round(x / r) for x in q.tolist()]
-        output.SetFromVector(q)
+        q = self._state_port.Eval(context)[: self._num_joints].tolist()
+        output.SetFromVector(quantize(q, self._resolution))

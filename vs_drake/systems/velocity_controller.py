@@ -7,6 +7,7 @@ import math
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
+from vs_drake.systems.encoder import quantize
 from vs_drake.validation import check_axis_vector, check_period, check_size
 
 __all__ = ["VelocityPIController"]
@@ -15,8 +16,10 @@ __all__ = ["VelocityPIController"]
 class VelocityPIController(LeafSystem):
     r"""PI velocity control with an encoder velocity estimate, one loop per axis.
 
-    At every t_j = j·T_s, from the encoder position p(j) and the held velocity
-    reference v_ref(j) = ẋ_rCont(k) (Fig. 3):
+    At every t_j = j·T_s, from the encoder position p(j) = r·round(q(j)/r) of the joint
+    position q(j) (an encoder of resolution r, as
+    :class:`~vs_drake.systems.encoder.Encoder`: the control card reads it at T_s) and
+    the held velocity reference v_ref(j) = ẋ_rCont(k) (Fig. 3):
 
     .. math::
 
@@ -40,7 +43,7 @@ class VelocityPIController(LeafSystem):
         name: VelocityPIController
         input_ports:
         - velocity_reference
-        - measured_position
+        - joint_position
         output_ports:
         - actuator_force
         - estimated_velocity
@@ -51,6 +54,7 @@ class VelocityPIController(LeafSystem):
         integral_gain_N_per_m: K_i per axis (N/m), >= 0.
         force_limit_N: F_max per axis (N), > 0: the actuator's peak force.
         filter_time_constant_s: τ of the velocity low-pass (s), >= 0; 0 for none.
+        encoder_resolution_m: r (m per count), >= 0; 0 reads q exactly.
         initial_integral_N: I(−1) per axis (N).
         size: number of axes.
     """
@@ -63,6 +67,7 @@ class VelocityPIController(LeafSystem):
         integral_gain_N_per_m,
         force_limit_N,
         filter_time_constant_s=0.0,
+        encoder_resolution_m: float = 0.0,
         initial_integral_N=0.0,
         size: int = 1,
     ):
@@ -85,19 +90,27 @@ class VelocityPIController(LeafSystem):
         initial_integral = check_axis_vector("initial_integral_N", initial_integral_N, size)
 
         self._reference_port = self.DeclareVectorInputPort("velocity_reference", size)
-        self._position_port = self.DeclareVectorInputPort("measured_position", size)
+        if not (isinstance(encoder_resolution_m, int | float) and encoder_resolution_m >= 0):
+            raise ValueError(f"encoder_resolution_m must be >= 0, got {encoder_resolution_m!r}")
+        self._resolution = float(encoder_resolution_m)
+        self._position_port = self.DeclareVectorInputPort("joint_position", size)
         # Memory [p(j−1), v_f(j−1), I(j−1), started] is one state vector, read and written
-        # whole (this runs at 1 kHz and every state access is a Python call); the force and
-        # the velocity estimate are state groups of their own so that Drake, not Python,
-        # copies them to the output ports.
+        # whole (this runs at 1 kHz and every state access is a Python call); the force is a
+        # state group of its own so that Drake, not Python, copies it to the plant's input.
         self._memory = self.DeclareDiscreteState(
             np.concatenate([np.zeros(2 * size), initial_integral, [0.0]])
         )
         self._force = self.DeclareDiscreteState(size)
-        self._velocity = self.DeclareDiscreteState(size)
         self.DeclarePeriodicDiscreteUpdateEvent(self._period_s, 0.0, self._update)
         self._force_port = self.DeclareStateOutputPort("actuator_force", self._force)
-        self._velocity_port = self.DeclareStateOutputPort("estimated_velocity", self._velocity)
+        self._velocity_port = self.DeclareVectorOutputPort(
+            "estimated_velocity",
+            size,
+            lambda context, output: output.SetFromVector(
+                context.get_discrete_state(self._memory).get_value()[size : 2 * size]
+            ),
+            prerequisites_of_calc={self.xd_ticket()},
+        )
         self._axis_constants = list(
             zip(
                 self._kp.tolist(),
@@ -121,7 +134,7 @@ class VelocityPIController(LeafSystem):
         # this runs at 1 kHz.
         m = self._size
         state = context.get_discrete_state(self._memory).get_value().tolist()
-        positions = self._position_port.Eval(context).tolist()
+        positions = quantize(self._position_port.Eval(context).tolist(), self._resolution)
         references = self._reference_port.Eval(context).tolist()
         inverse_period = 1.0 / self._period_s if state[-1] else 0.0
         forces, integrals, velocities = [], [], []
@@ -143,4 +156,3 @@ class VelocityPIController(LeafSystem):
             velocities.append(velocity)
         discrete_state.set_value(self._memory, positions + velocities + integrals + [1.0])
         discrete_state.set_value(self._force, forces)
-        discrete_state.set_value(self._velocity, velocities)
