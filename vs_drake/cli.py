@@ -1,7 +1,9 @@
-"""The ``vs-drake`` command line: simulate, reproduce, diagram, scenarios.
+"""The ``vs-drake`` command line: simulate, reproduce, diagram, scenarios, sweep, plot-sweep.
 
 Every error a user can cause (a bad field, a missing file, an unsafe expression)
 prints one line ``vs-drake: error: …`` and exits with status 2, writing nothing.
+A sweep stopped by Ctrl-C (exit status 130) or by a failure keeps its completed
+rows; the same command resumes it.
 """
 
 from __future__ import annotations
@@ -14,6 +16,8 @@ from pathlib import Path
 __all__ = ["main"]
 
 EXIT_USAGE = 2
+EXIT_FAILED = 1
+EXIT_INTERRUPTED = 130
 
 
 class UsageError(Exception):
@@ -30,7 +34,7 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_USAGE
     except KeyboardInterrupt:
         print("vs-drake: interrupted", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -81,6 +85,62 @@ def _parser() -> argparse.ArgumentParser:
 
     scenarios = commands.add_parser("scenarios", help="list the packaged scenarios")
     scenarios.set_defaults(handler=_scenarios)
+
+    sweep = commands.add_parser(
+        "sweep",
+        help="simulate a grid of scenarios x seeds, locally or on a Dask cluster",
+        description="Simulate every point of the product of the grids, once per seed, and"
+        " append one CSV row per run as it finishes: the swept fields, seed, stable,"
+        " verdict, growth_ratio, max_abs_error_last_5s, rms_error, saturated_fraction,"
+        " diverged_at, wall_s, vs_drake_version, error, scenario. The same command resumes"
+        " a sweep that was stopped, skipping the runs already in --out.",
+    )
+    sweep.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
+    _add_set_option(sweep)
+    sweep.add_argument(
+        "--grid",
+        action="append",
+        default=[],
+        metavar="FIELD=SPEC",
+        help="a swept field: start:stop:count (both ends included), v1,v2,... or a YAML"
+        " list [v1, v2]; repeatable, the grid is the product",
+    )
+    sweep.add_argument(
+        "--seeds", default="1", metavar="N", help="runs per point, seeds 0 … N-1 (default 1)"
+    )
+    sweep.add_argument("--out", required=True, metavar="RESULTS.csv", help="results (appended)")
+    where = sweep.add_mutually_exclusive_group()
+    where.add_argument(
+        "--workers", metavar="N", help="local worker processes (default: one per core)"
+    )
+    where.add_argument(
+        "--scheduler",
+        metavar="tcp://HOST:PORT",
+        help="run on this Dask distributed scheduler instead of local processes",
+    )
+    sweep.set_defaults(handler=_sweep)
+
+    plot_sweep = commands.add_parser(
+        "plot-sweep",
+        help="heat map of a sweep's results over two swept fields",
+        description="Draw the median max |error| over the last 5 s over two swept fields,"
+        " with the diverged, unstable and marginal cells marked and, where vs_drake.analysis"
+        " is available, the analytic stability limit K_max overlaid.",
+    )
+    plot_sweep.add_argument("results", metavar="RESULTS.csv", help="a sweep's results")
+    plot_sweep.add_argument("--x", metavar="FIELD", help="field across (default: first swept)")
+    plot_sweep.add_argument("--y", metavar="FIELD", help="field up (default: second swept)")
+    plot_sweep.add_argument(
+        "--where",
+        action="append",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="keep the rows with this value of another swept field (repeatable)",
+    )
+    plot_sweep.add_argument(
+        "--out", metavar="MAP.png", help="image to write (default: RESULTS.png beside the CSV)"
+    )
+    plot_sweep.set_defaults(handler=_plot_sweep)
     return parser
 
 
@@ -193,6 +253,136 @@ def _scenarios(args) -> int:
     for name in packaged_scenario_names():
         print(f"{name:10s} {load_scenario(name).name}")
     return 0
+
+
+def _sweep(args) -> int:
+    from vs_drake.scenario import ScenarioError
+    from vs_drake.sweeps.dask_cluster import ClusterError, DaskCluster
+    from vs_drake.sweeps.grid import parse_grid
+    from vs_drake.sweeps.local_pool import LocalPool, PoolError
+    from vs_drake.sweeps.plan import plan_sweep
+
+    seeds = _positive_integer("--seeds", args.seeds)
+    workers = _positive_integer("--workers", args.workers) if args.workers is not None else None
+    try:
+        plan = plan_sweep(args.scenario, args.set, [parse_grid(g) for g in args.grid], seeds=seeds)
+    except ScenarioError as error:
+        raise UsageError(str(error)) from None
+    if args.scheduler is not None:
+        executor = DaskCluster(args.scheduler)
+    else:
+        executor = LocalPool(workers=workers)
+    try:
+        with executor:
+            return _run_sweep(plan, executor, Path(args.out))
+    except (ScenarioError, ClusterError) as error:
+        raise UsageError(str(error)) from None
+    except PoolError as error:
+        print(f"vs-drake: error: {error}", file=sys.stderr)
+        return EXIT_FAILED
+
+
+def _run_sweep(plan, executor, out: Path) -> int:
+    from collections import Counter
+
+    from tqdm import tqdm
+
+    import vs_drake
+    from vs_drake.sweeps.dask_cluster import ClusterError
+    from vs_drake.sweeps.results_file import ResultsFile
+
+    with ResultsFile(out, plan) as results:
+        pending = results.pending()
+        print(
+            f"sweep: {plan.num_grid_points} point(s) x {plan.seeds} seed(s) = {len(plan.points)}"
+            f" runs; {len(plan.points) - len(pending)} already in {out}, {len(pending)} to run"
+            f" on {executor.describe()}",
+            file=sys.stderr,
+        )
+        if plan.seeds > 1 and not plan.seeded:
+            print(
+                "sweep: note: this vs_drake's Scenario has no seed field, so the seeds of a"
+                " point run the same simulation (the seed column is written all the same)",
+                file=sys.stderr,
+            )
+        versions = set(getattr(executor, "worker_versions", dict)().values())
+        if versions - {vs_drake.__version__}:
+            print(
+                f"sweep: note: the workers run vs_drake {', '.join(sorted(versions))}, this is"
+                f" {vs_drake.__version__} (each row says which version ran it)",
+                file=sys.stderr,
+            )
+        counts, written, start = Counter(), 0, time.perf_counter()
+        try:
+            with tqdm(total=len(pending), unit="run", disable=None, file=sys.stderr) as bar:
+                for point, figures in executor.run(pending):
+                    results.append(point, figures)
+                    written += 1
+                    counts[figures["verdict"]] += 1
+                    counts["diverged"] += figures["diverged_at"] != ""
+                    bar.update()
+        except KeyboardInterrupt:
+            print(
+                f"vs-drake: interrupted: {results.rows_before + written} of {len(plan.points)}"
+                f" runs are in {out}; the same command resumes",
+                file=sys.stderr,
+            )
+            return EXIT_INTERRUPTED
+        except ClusterError as error:
+            print(f"vs-drake: error: {error}; the completed rows are in {out}", file=sys.stderr)
+            return EXIT_FAILED
+        results.finish()
+    wall = time.perf_counter() - start
+    rate = f" ({written / wall:.3g} runs/s)" if written and wall > 0 else ""
+    print(
+        f"sweep: {written} runs in {wall:.1f} s{rate}: {counts['stable']} stable,"
+        f" {counts['marginal']} marginal, {counts['unstable']} unstable"
+        f" ({counts['diverged']} diverged), {counts['error']} raised; results in {out}",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _plot_sweep(args) -> int:
+    from vs_drake.scenario import ScenarioError
+    from vs_drake.sweeps.heat_map import heat_map
+
+    results = Path(args.results)
+    out = Path(args.out) if args.out else results.with_suffix(".png")
+    _check_image_suffix(out)
+    try:
+        data = heat_map(results, x=args.x, y=args.y, where=args.where)
+    except ScenarioError as error:
+        raise UsageError(str(error)) from None
+    from vs_drake.figures.sweep_heat_map import plot_heat_map
+
+    slice_text = f" where {', '.join(args.where)}" if args.where else ""
+    title = f"{results.name}: {data.y_field} × {data.x_field}{slice_text}"
+    for note in plot_heat_map(data, out, title=title):
+        print(f"plot-sweep: {note}", file=sys.stderr)
+    print(f"wrote {out}", file=sys.stderr)
+    return 0
+
+
+def _check_image_suffix(path: Path) -> None:
+    from matplotlib.figure import Figure
+
+    known = Figure().canvas.get_supported_filetypes()
+    if path.suffix.lstrip(".").lower() not in known:
+        raise UsageError(
+            f"--out: unknown image type {path.suffix or '(none)'!r} for {str(path)!r}"
+            f" (known: {', '.join(sorted(known))})"
+        )
+
+
+def _positive_integer(option: str, text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise UsageError(f"{option}: expected an integer >= 1, got {text!r}") from None
+    if value < 1:
+        raise UsageError(f"{option}: expected an integer >= 1, got {text!r}")
+    return value
 
 
 if __name__ == "__main__":

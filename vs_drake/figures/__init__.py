@@ -1,4 +1,5 @@
-"""One module per reproduced paper figure, each with ``run(out_dir, quick=False) -> rows``."""
+"""One module per reproduced paper figure, each with ``run(out_dir, quick=False) -> rows``;
+``sweep_heat_map`` draws the map of a sweep's results (``vs-drake plot-sweep``)."""
 
 from vs_drake.figures import fig5, fig6, fig7
 

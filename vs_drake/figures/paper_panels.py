@@ -25,7 +25,15 @@ from vs_drake.scenario import load_scenario  # noqa: E402
 from vs_drake.simulate import SimulationResult, simulate  # noqa: E402
 from vs_drake.simulated_stability import assess_stability  # noqa: E402
 
-__all__ = ["Claim", "Panel", "run_figure", "SUMMARY_COLUMNS", "ZERO_ERROR_M", "QUICK_T_FINAL_S"]
+__all__ = [
+    "Claim",
+    "Panel",
+    "run_figure",
+    "save_figure",
+    "SUMMARY_COLUMNS",
+    "ZERO_ERROR_M",
+    "QUICK_T_FINAL_S",
+]
 
 ZERO_ERROR_M = 1e-6  # a steady-state error below this counts as null
 QUICK_T_FINAL_S = 6.0  # run length in quick (smoke-test) mode
@@ -152,10 +160,20 @@ def _plot(figure: str, runs, path: Path, *, title: str) -> None:
     axes[0][0].legend(fontsize=7, loc="best")
     fig.suptitle(title or figure, fontsize=10)
     fig.tight_layout()
-    temporary = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(temporary, dpi=110)
-    plt.close(fig)
-    temporary.replace(path)
+    save_figure(fig, path)
+
+
+def save_figure(fig, path: Path, *, dpi: int = 110) -> None:
+    """Writes ``fig`` (format from the suffix) through a temporary file, then closes it."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    temporary = path.with_name(f".{path.name}.tmp")
+    try:
+        fig.savefig(temporary, dpi=dpi, format=path.suffix.lstrip(".").lower() or "png")
+        temporary.replace(path)
+    finally:
+        plt.close(fig)
+        temporary.unlink(missing_ok=True)
 
 
 def _position_limits(result: SimulationResult) -> tuple[float, float]:
