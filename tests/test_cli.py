@@ -25,7 +25,7 @@ def run_cli(*args, cwd=None):
 def test_help_lists_the_commands():
     completed = run_cli("--help")
     assert completed.returncode == 0
-    for command in ("simulate", "reproduce", "diagram", "scenarios"):
+    for command in ("simulate", "reproduce", "diagram", "scenarios", "sweep", "plot-sweep"):
         assert command in completed.stdout
 
 

@@ -50,8 +50,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Simulate a scenario (a YAML file, a packaged name such as fig6c, or the"
         " defaults) and write one CSV row per T_h sample: t,x_t,x_r,dx,dx_ref,u.",
     )
-    simulate.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
-    _add_set_option(simulate)
+    _add_scenario_arguments(simulate)
     simulate.add_argument("--csv", metavar="OUT.csv", help="write the samples here")
     simulate.set_defaults(handler=_simulate)
 
@@ -76,8 +75,7 @@ def _parser() -> argparse.ArgumentParser:
         " SVG rendered by Graphviz's dot (--svg); --paper DIR writes the paper's Figs. 1-2"
         " diagrams (kinematic and Eq. 35 frameworks) as committed in diagrams/.",
     )
-    diagram.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
-    _add_set_option(diagram)
+    _add_scenario_arguments(diagram)
     diagram.add_argument("--dot", metavar="FILE", help="write the Graphviz text here")
     diagram.add_argument("--svg", metavar="FILE", help="render an SVG here (needs graphviz)")
     diagram.add_argument("--paper", metavar="DIR", help="write the paper's diagrams into DIR")
@@ -95,8 +93,7 @@ def _parser() -> argparse.ArgumentParser:
         " diverged_at, wall_s, vs_drake_version, error, scenario. The same command resumes"
         " a sweep that was stopped, skipping the runs already in --out.",
     )
-    sweep.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
-    _add_set_option(sweep)
+    _add_scenario_arguments(sweep)
     sweep.add_argument(
         "--grid",
         action="append",
@@ -144,7 +141,8 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _add_set_option(parser: argparse.ArgumentParser) -> None:
+def _add_scenario_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("scenario", nargs="?", help="scenario YAML file or packaged name")
     parser.add_argument(
         "--set",
         action="append",
@@ -305,7 +303,7 @@ def _run_sweep(plan, executor, out: Path) -> int:
                 " point run the same simulation (the seed column is written all the same)",
                 file=sys.stderr,
             )
-        versions = set(getattr(executor, "worker_versions", dict)().values())
+        versions = set(executor.worker_versions().values())
         if versions - {vs_drake.__version__}:
             print(
                 f"sweep: note: the workers run vs_drake {', '.join(sorted(versions))}, this is"

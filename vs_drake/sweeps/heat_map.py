@@ -61,8 +61,10 @@ def heat_map(
     fields, or the first and ``seed``). Raises :class:`ScenarioError` on a bad choice."""
     fields, rows = read_results(path)
     axes = (*fields, "seed")
-    x = x or axes[0]
-    y = y or axes[1]
+    if len(axes) < 2:
+        raise ScenarioError(f"{str(path)!r}: sweeps only seed; a map needs two fields")
+    x = x or next(a for a in axes if a != y)
+    y = y or next(a for a in axes if a != x)
     for flag, name in (("--x", x), ("--y", y)):
         if name not in axes:
             raise ScenarioError(f"{flag}: {name!r} is not swept here (swept: {', '.join(axes)})")

@@ -57,6 +57,10 @@ class LocalPool:
     def describe(self) -> str:
         return f"{self.workers} local worker process{'es' if self.workers > 1 else ''}"
 
+    def worker_versions(self) -> dict[str, str]:
+        """Nothing to report: local workers run this interpreter's vs_drake."""
+        return {}
+
     def __enter__(self) -> LocalPool:
         self._executor = self._new_executor()
         return self

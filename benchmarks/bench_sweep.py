@@ -1,0 +1,125 @@
+"""Speed of ``vs-drake sweep`` (issue: parameter sweeps and Monte-Carlo runs).
+
+A sweep of the discrete kinematic framework (Fig. 5: robot = integrator, T_h = 0.04 s,
+x_t = 2cos(πt/2), 20 s each): K = 0.5 … 5 (runs/10 values) × d = 0 … 4 × scheme =
+proposed, corke — every point stable, so every run goes the full 20 s. Prints
+
+- bare: the same work done in this process, one point after the other, with nothing
+  of the sweep around it: ``simulate`` and ``assess_stability``'s twin run, the two
+  simulations a row needs (the like-for-like baseline), over a sample of the points;
+- runs/s of the whole ``vs-drake sweep`` command (in this process, after the imports:
+  planning and validating every point, the pool, the CSV) on 1 and 2 workers, the
+  scaling 2 : 1 (target >= 1.8x) and the per-run overhead of 1 worker over bare
+  (target <= 20 %);
+- with --dask, the same on a 2-worker Dask LocalCluster on loopback.
+
+    python benchmarks/bench_sweep.py [--runs 1000] [--workers 1,2] [--bare-sample 100] [--dask]
+
+Timings depend on what else the machine runs: the load average is printed before and
+after; scaling needs two idle cores.
+"""
+
+import argparse
+import csv
+import json
+import os
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+from vs_drake.cli import main as vs_drake
+from vs_drake.scenario import scenario_from_mapping
+from vs_drake.simulate import simulate
+from vs_drake.simulated_stability import assess_stability
+from vs_drake.sweeps.grid import parse_grid
+from vs_drake.sweeps.plan import plan_sweep
+
+
+def sweep_arguments(runs: int) -> list[str]:
+    if runs % 10 or runs < 20:
+        raise SystemExit(f"--runs must be a multiple of 10 and >= 20, got {runs}")
+    return [
+        "fig5a",
+        "--set",
+        "t_final=20",
+        "--grid",
+        f"K=0.5:5:{runs // 10}",
+        "--grid",
+        "d=0,1,2,3,4",
+        "--grid",
+        "scheme=proposed,corke",
+    ]
+
+
+def bare_seconds_per_run(arguments: list[str], sample: int) -> float:
+    """Median wall time of simulate + the twin run, in this process, over sampled points."""
+    grids = [parse_grid(arguments[i + 1]) for i, a in enumerate(arguments) if a == "--grid"]
+    plan = plan_sweep("fig5a", ["t_final=20"], grids)
+    step = max(1, len(plan.points) // sample)
+    scenarios = [scenario_from_mapping(json.loads(p.scenario_json)) for p in plan.points[::step]]
+    simulate(scenarios[0])  # warm-up
+    walls = []
+    for scenario in scenarios:
+        start = time.perf_counter()
+        assess_stability(scenario, simulate(scenario))
+        walls.append(time.perf_counter() - start)
+    return statistics.median(walls)
+
+
+def sweep_seconds(arguments: list[str], where: list[str]) -> tuple[float, float]:
+    """Wall time of the whole command, and the mean of its rows' wall_s (in the worker)."""
+    with tempfile.TemporaryDirectory() as folder:
+        out = Path(folder) / "r.csv"
+        start = time.perf_counter()
+        status = vs_drake(["sweep", *arguments, *where, "--out", str(out)])
+        wall = time.perf_counter() - start
+        with out.open(newline="") as stream:
+            rows = list(csv.DictReader(stream))
+    if status != 0 or any(row["verdict"] != "stable" for row in rows):
+        raise SystemExit(f"vs-drake sweep exited with {status} or found an unstable point")
+    return wall, statistics.fmean(float(row["wall_s"]) for row in rows)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=1000)
+    parser.add_argument("--workers", default="1,2", help="worker counts to time")
+    parser.add_argument("--bare-sample", type=int, default=100, help="points timed bare")
+    parser.add_argument("--dask", action="store_true", help="also on a 2-worker LocalCluster")
+    args = parser.parse_args()
+    arguments = sweep_arguments(args.runs)
+    print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+
+    bare = bare_seconds_per_run(arguments, args.bare_sample)
+    print(
+        f"bare, in this process: {bare * 1e3:.1f} ms per run (simulate + twin, 20 s each,"
+        f" median of {args.bare_sample} sampled points) = {1 / bare:.2f} runs/s"
+    )
+    rates = {}
+    for workers in (int(w) for w in args.workers.split(",")):
+        wall, in_worker = sweep_seconds(arguments, ["--workers", str(workers)])
+        rates[workers] = args.runs / wall
+        line = f"sweep, {workers} worker{'s' if workers > 1 else ' '}: {rates[workers]:6.2f} runs/s"
+        line += f" ({args.runs} runs in {wall:.1f} s; a row takes {in_worker * 1e3:.1f} ms"
+        line += " in its worker)"
+        if workers == 1:
+            overhead = wall / args.runs / bare - 1
+            line += f"; per-run overhead over bare {overhead * 100:+.1f} % (target <= 20 %)"
+        elif 1 in rates:
+            line += f"; scaling {rates[workers] / rates[1]:.2f}x over 1 worker"
+            line += " (target >= 1.8x)" if workers == 2 else ""
+        print(line)
+    if args.dask:
+        from distributed import LocalCluster
+
+        with LocalCluster(
+            n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
+        ) as cluster:
+            wall, _ = sweep_seconds(arguments, ["--scheduler", cluster.scheduler_address])
+        print(f"sweep, Dask LocalCluster, 2 workers: {args.runs / wall:6.2f} runs/s ({wall:.1f} s)")
+    print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+
+
+if __name__ == "__main__":
+    main()
