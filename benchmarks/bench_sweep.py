@@ -6,7 +6,7 @@ proposed, corke — every point stable, so every run goes the full 20 s. Prints
 
 - bare: the same work done in this process, one point after the other, with nothing
   of the sweep around it: ``simulate`` and ``assess_stability``'s twin run, the two
-  simulations a row needs (the like-for-like baseline), over a sample of the points;
+  simulations a row needs (the like-for-like baseline), mean over a sample of points;
 - runs/s of the whole ``vs-drake sweep`` command (in this process, after the imports:
   planning and validating every point, the pool, the CSV) on 1 and 2 workers, the
   scaling 2 : 1 (target >= 1.8x) and the per-run overhead of 1 worker over bare
@@ -52,8 +52,8 @@ def sweep_arguments(runs: int) -> list[str]:
     ]
 
 
-def bare_seconds_per_run(arguments: list[str], sample: int) -> float:
-    """Median wall time of simulate + the twin run, in this process, over sampled points."""
+def bare_seconds_per_run(arguments: list[str], sample: int) -> tuple[float, float]:
+    """Mean and median wall time of simulate + the twin run, here, over sampled points."""
     grids = [parse_grid(arguments[i + 1]) for i, a in enumerate(arguments) if a == "--grid"]
     plan = plan_sweep("fig5a", ["t_final=20"], grids)
     step = max(1, len(plan.points) // sample)
@@ -64,7 +64,7 @@ def bare_seconds_per_run(arguments: list[str], sample: int) -> float:
         start = time.perf_counter()
         assess_stability(scenario, simulate(scenario))
         walls.append(time.perf_counter() - start)
-    return statistics.median(walls)
+    return statistics.fmean(walls), statistics.median(walls)
 
 
 def sweep_seconds(arguments: list[str], where: list[str]) -> tuple[float, float]:
@@ -91,10 +91,11 @@ def main():
     arguments = sweep_arguments(args.runs)
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
-    bare = bare_seconds_per_run(arguments, args.bare_sample)
+    bare, bare_median = bare_seconds_per_run(arguments, args.bare_sample)
     print(
-        f"bare, in this process: {bare * 1e3:.1f} ms per run (simulate + twin, 20 s each,"
-        f" median of {args.bare_sample} sampled points) = {1 / bare:.2f} runs/s"
+        f"bare, in this process: {bare * 1e3:.1f} ms per run (simulate + twin, 20 s each; mean"
+        f" of {args.bare_sample} sampled points, median {bare_median * 1e3:.1f} ms)"
+        f" = {1 / bare:.2f} runs/s"
     )
     rates = {}
     for workers in (int(w) for w in args.workers.split(",")):

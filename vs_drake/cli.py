@@ -253,6 +253,14 @@ def _scenarios(args) -> int:
     return 0
 
 
+class _SweepStoppedError(Exception):
+    """The sweep stopped before its end (reported already); its rows so far are kept."""
+
+    def __init__(self, status: int):
+        super().__init__(status)
+        self.status = status
+
+
 def _sweep(args) -> int:
     from vs_drake.scenario import ScenarioError
     from vs_drake.sweeps.dask_cluster import ClusterError, DaskCluster
@@ -271,13 +279,15 @@ def _sweep(args) -> int:
     else:
         executor = LocalPool(workers=workers)
     try:
-        with executor:
+        with executor:  # leaving it by an exception stops the runs in flight at once
             return _run_sweep(plan, executor, Path(args.out))
-    except (ScenarioError, ClusterError) as error:
+    except (ScenarioError, ClusterError) as error:  # a bad --out or --scheduler
         raise UsageError(str(error)) from None
     except PoolError as error:
         print(f"vs-drake: error: {error}", file=sys.stderr)
         return EXIT_FAILED
+    except _SweepStoppedError as stopped:
+        return stopped.status
 
 
 def _run_sweep(plan, executor, out: Path) -> int:
@@ -325,10 +335,14 @@ def _run_sweep(plan, executor, out: Path) -> int:
                 f" runs are in {out}; the same command resumes",
                 file=sys.stderr,
             )
-            return EXIT_INTERRUPTED
+            raise _SweepStoppedError(EXIT_INTERRUPTED) from None
         except ClusterError as error:
-            print(f"vs-drake: error: {error}; the completed rows are in {out}", file=sys.stderr)
-            return EXIT_FAILED
+            print(
+                f"vs-drake: error: {error}; {results.rows_before + written} of"
+                f" {len(plan.points)} runs are in {out}; the same command resumes",
+                file=sys.stderr,
+            )
+            raise _SweepStoppedError(EXIT_FAILED) from None
         results.finish()
     wall = time.perf_counter() - start
     rate = f" ({written / wall:.3g} runs/s)" if written and wall > 0 else ""

@@ -87,16 +87,16 @@ class DaskCluster:
         )
         for future in as_completed(self._futures, loop=self._client.loop):
             point = by_key[future.key]
-            if future.status == "error":
-                error = future.exception()
+            if future.status == "finished":
+                figures = future.result()
+            else:  # run_point raises nothing: this is the cluster's doing
+                error = future.exception() if future.status == "error" else None
                 if not isinstance(error, KilledWorker):
                     raise ClusterError(
-                        f"the cluster failed running {point.describe()}:"
-                        f" {type(error).__name__}: {error}"
+                        f"the cluster failed running {point.describe()}: {future.status}"
+                        + (f", {type(error).__name__}: {error}" if error is not None else "")
                     )
                 figures = failed_run(f"the run killed its Dask workers ({error})")
-            else:
-                figures = future.result()
             future.release()
             yield point, figures
         self._futures = []

@@ -137,7 +137,7 @@ class LocalPool:
             return
         if kill:  # Ctrl-C or a broken pool: do not wait for the runs in flight
             # ProcessPoolExecutor has no public way to stop its workers before 3.14.
-            processes = list(getattr(executor, "_processes", {}).values())
+            processes = list((getattr(executor, "_processes", None) or {}).values())
             executor.shutdown(wait=False, cancel_futures=True)
             for process in processes:
                 process.terminate()

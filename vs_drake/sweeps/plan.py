@@ -27,7 +27,7 @@ from vs_drake.sweeps.run_point import METRIC_COLUMNS
 
 __all__ = ["SweepPoint", "SweepPlan", "plan_sweep", "scenario_has_seed", "MAX_RUNS"]
 
-MAX_RUNS = 10_000_000  # runs in one sweep
+MAX_RUNS = 1_000_000  # runs in one sweep (each point is held in memory; split larger ones)
 
 
 @dataclass(frozen=True)
