@@ -15,8 +15,10 @@ proposed, corke — every point stable, so every run goes the full 20 s. Prints
 
     python benchmarks/bench_sweep.py [--runs 1000] [--workers 1,2] [--bare-sample 100] [--dask]
 
-Timings depend on what else the machine runs: the load average is printed before and
-after; scaling needs two idle cores.
+Wall-clock figures depend on what else the machine runs (the load average is printed
+before and after; scaling needs two idle cores). The overhead is also given in CPU
+time — this process's plus its worker processes' (sampled with psutil) against the
+bare runs' — which other processes on the machine disturb far less.
 """
 
 import argparse
@@ -25,8 +27,11 @@ import json
 import os
 import statistics
 import tempfile
+import threading
 import time
 from pathlib import Path
+
+import psutil
 
 from vs_drake.cli import main as vs_drake
 from vs_drake.scenario import scenario_from_mapping
@@ -52,33 +57,63 @@ def sweep_arguments(runs: int) -> list[str]:
     ]
 
 
-def bare_seconds_per_run(arguments: list[str], sample: int) -> tuple[float, float]:
-    """Mean and median wall time of simulate + the twin run, here, over sampled points."""
+def bare_seconds_per_run(arguments: list[str], sample: int) -> tuple[float, float, float]:
+    """Mean and median wall time, and mean CPU time, of simulate + the twin run, here."""
     grids = [parse_grid(arguments[i + 1]) for i, a in enumerate(arguments) if a == "--grid"]
     plan = plan_sweep("fig5a", ["t_final=20"], grids)
     step = max(1, len(plan.points) // sample)
     scenarios = [scenario_from_mapping(json.loads(p.scenario_json)) for p in plan.points[::step]]
     simulate(scenarios[0])  # warm-up
-    walls = []
+    walls, start_cpu = [], time.process_time()
     for scenario in scenarios:
         start = time.perf_counter()
         assess_stability(scenario, simulate(scenario))
         walls.append(time.perf_counter() - start)
-    return statistics.fmean(walls), statistics.median(walls)
+    cpu = (time.process_time() - start_cpu) / len(scenarios)
+    return statistics.fmean(walls), statistics.median(walls), cpu
 
 
-def sweep_seconds(arguments: list[str], where: list[str]) -> tuple[float, float]:
-    """Wall time of the whole command, and the mean of its rows' wall_s (in the worker)."""
+class DescendantsCpu(threading.Thread):
+    """CPU seconds used by this process's descendants (the workers and their server),
+    each read every 0.1 s until it ends (so a worker's last 0.1 s may be missed)."""
+
+    def __init__(self):
+        super().__init__(daemon=True)
+        self._seen: dict[int, float] = {}
+        self._done = threading.Event()
+
+    def run(self):
+        me = psutil.Process()
+        while not self._done.wait(0.1):
+            for child in me.children(recursive=True):
+                try:
+                    times = child.cpu_times()
+                except psutil.Error:
+                    continue
+                self._seen[child.pid] = times.user + times.system
+
+    def total(self) -> float:
+        self._done.set()
+        self.join()
+        return sum(self._seen.values())
+
+
+def sweep_seconds(arguments: list[str], where: list[str]) -> tuple[float, float, float, float]:
+    """Wall time of the whole command, CPU time of this process and of its workers, and the
+    mean of the rows' wall_s."""
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "r.csv"
-        start = time.perf_counter()
+        workers_cpu = DescendantsCpu()
+        workers_cpu.start()
+        start, start_cpu = time.perf_counter(), time.process_time()
         status = vs_drake(["sweep", *arguments, *where, "--out", str(out)])
         wall = time.perf_counter() - start
+        cpu_here, cpu_workers = time.process_time() - start_cpu, workers_cpu.total()
         with out.open(newline="") as stream:
             rows = list(csv.DictReader(stream))
     if status != 0 or any(row["verdict"] != "stable" for row in rows):
         raise SystemExit(f"vs-drake sweep exited with {status} or found an unstable point")
-    return wall, statistics.fmean(float(row["wall_s"]) for row in rows)
+    return wall, cpu_here, cpu_workers, statistics.fmean(float(row["wall_s"]) for row in rows)
 
 
 def main():
@@ -91,22 +126,28 @@ def main():
     arguments = sweep_arguments(args.runs)
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
-    bare, bare_median = bare_seconds_per_run(arguments, args.bare_sample)
+    bare, bare_median, bare_cpu = bare_seconds_per_run(arguments, args.bare_sample)
     print(
         f"bare, in this process: {bare * 1e3:.1f} ms per run (simulate + twin, 20 s each; mean"
-        f" of {args.bare_sample} sampled points, median {bare_median * 1e3:.1f} ms)"
-        f" = {1 / bare:.2f} runs/s"
+        f" of {args.bare_sample} sampled points, median {bare_median * 1e3:.1f} ms;"
+        f" CPU {bare_cpu * 1e3:.1f} ms) = {1 / bare:.2f} runs/s"
     )
     rates = {}
     for workers in (int(w) for w in args.workers.split(",")):
-        wall, in_worker = sweep_seconds(arguments, ["--workers", str(workers)])
+        wall, cpu_here, cpu_workers, in_worker = sweep_seconds(
+            arguments, ["--workers", str(workers)]
+        )
+        cpu = cpu_here + cpu_workers
         rates[workers] = args.runs / wall
         line = f"sweep, {workers} worker{'s' if workers > 1 else ' '}: {rates[workers]:6.2f} runs/s"
         line += f" ({args.runs} runs in {wall:.1f} s; a row takes {in_worker * 1e3:.1f} ms"
         line += " in its worker)"
+        cpu_overhead = cpu / args.runs / bare_cpu - 1
+        line += f"; CPU {cpu / args.runs * 1e3:.1f} ms/run ({cpu_here / args.runs * 1e3:.1f} here:"
+        line += f" plan, pool, CSV), {cpu_overhead * 100:+.1f} % over bare"
         if workers == 1:
             overhead = wall / args.runs / bare - 1
-            line += f"; per-run overhead over bare {overhead * 100:+.1f} % (target <= 20 %)"
+            line += f"; wall per-run overhead over bare {overhead * 100:+.1f} % (target <= 20 %)"
         elif 1 in rates:
             line += f"; scaling {rates[workers] / rates[1]:.2f}x over 1 worker"
             line += " (target >= 1.8x)" if workers == 2 else ""
@@ -117,7 +158,7 @@ def main():
         with LocalCluster(
             n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
         ) as cluster:
-            wall, _ = sweep_seconds(arguments, ["--scheduler", cluster.scheduler_address])
+            wall, *_ = sweep_seconds(arguments, ["--scheduler", cluster.scheduler_address])
         print(f"sweep, Dask LocalCluster, 2 workers: {args.runs / wall:6.2f} runs/s ({wall:.1f} s)")
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
