@@ -1,4 +1,5 @@
-"""The ``vs-drake`` command line: simulate, reproduce, diagram, scenarios, sweep, plot-sweep.
+"""The ``vs-drake`` command line: simulate, analyze, reproduce, diagram, scenarios, sweep,
+plot-sweep.
 
 Every error a user can cause (a bad field, a missing file, an unsafe expression)
 prints one line ``vs-drake: error: …`` and exits with status 2, writing nothing.
@@ -9,6 +10,8 @@ rows; the same command resumes it.
 from __future__ import annotations
 
 import argparse
+import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -48,11 +51,38 @@ def _parser() -> argparse.ArgumentParser:
         "simulate",
         help="simulate one scenario and write its samples as CSV",
         description="Simulate a scenario (a YAML file, a packaged name such as fig6c, or the"
-        " defaults) and write one CSV row per T_h sample: t,x_t,x_r,dx,dx_ref,u.",
+        " defaults) and write one CSV row per T_h sample:"
+        " t,x_t,x_r,dx,dx_ref,u,xt_hat,xt_hat_error.",
     )
     _add_scenario_arguments(simulate)
     simulate.add_argument("--csv", metavar="OUT.csv", help="write the samples here")
+    simulate.add_argument(
+        "--meshcat-html",
+        metavar="FILE.html",
+        help="write a self-contained Meshcat replay of the run (robot cartesian_urdf)",
+    )
+    simulate.add_argument(
+        "--frames", metavar="DIR", help="write camera images, annotated, into DIR (a camera)"
+    )
+    simulate.add_argument(
+        "--frame-every", type=int, default=5, metavar="K", help="write one image in K (5)"
+    )
+    simulate.add_argument(
+        "--video", metavar="FILE.mp4", help="write the camera stream as a video (a camera)"
+    )
     simulate.set_defaults(handler=_simulate)
+
+    analyze = commands.add_parser(
+        "analyze",
+        help="closed-loop poles, stability limit K_max and steady-state errors of a scenario",
+        description="Analyse a scenario's loop as the paper's Section 3 does, from its transfer"
+        " functions (no simulation): closed-loop poles, spectral radius, K_max (the gain"
+        " limit for its d, T_h and n) and the steady-state error classes (final-value"
+        " theorem, Props. 2-4). Saturation is ignored (the analysis is linear).",
+    )
+    _add_scenario_arguments(analyze)
+    analyze.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    analyze.set_defaults(handler=_analyze)
 
     reproduce = commands.add_parser(
         "reproduce",
@@ -62,7 +92,11 @@ def _parser() -> argparse.ArgumentParser:
         " the claim it checks and whether it reproduced).",
     )
     reproduce.add_argument(
-        "figures", nargs="*", default=["all"], metavar="FIGURE", help="fig5 fig6 fig7 or all"
+        "figures",
+        nargs="*",
+        default=["all"],
+        metavar="FIGURE",
+        help="fig5 fig6 fig7 stability or all",
     )
     reproduce.add_argument("--out", default="out", metavar="DIR", help="output folder (./out)")
     reproduce.add_argument("--quick", action="store_true", help="short runs, for smoke tests")
@@ -165,9 +199,53 @@ def _simulate(args) -> int:
     scenario = _load(args)
     from vs_drake.simulate import simulate, write_csv
 
-    result = simulate(scenario)
+    meshcat = None
+    if args.meshcat_html:
+        if scenario.robot != "cartesian_urdf":
+            raise UsageError(
+                f"--meshcat-html: robot {scenario.robot!r} has no geometry (use cartesian_urdf)"
+            )
+        from pydrake.geometry import Meshcat
+
+        meshcat = Meshcat()  # serves on localhost only; the replay is written as a file
+    recorder = None
+    if args.frames or args.video:
+        if scenario.camera == "geometric":
+            raise UsageError(
+                "--frames/--video: the scenario has no images (set camera=synthetic"
+                " or camera=rendered)"
+            )
+        if args.frame_every < 1:
+            raise UsageError(f"--frame-every: must be >= 1, got {args.frame_every}")
+        recorder = _FrameRecorder(args.frames, args.frame_every, args.video, scenario)
+    from vs_drake.vision import RenderingUnavailableError
+
+    try:
+        result = simulate(scenario, meshcat=meshcat, on_frame=recorder)
+    except RenderingUnavailableError as error:
+        if recorder is not None:
+            recorder.discard()
+        raise UsageError(str(error)) from None
+    except BaseException:
+        if recorder is not None:
+            recorder.discard()
+        raise
+    if recorder is not None:
+        recorder.finish()
     if args.csv:
         write_csv(result, args.csv)
+    if meshcat is not None:
+        from vs_drake.paper_diagrams import write_text_atomically
+
+        write_text_atomically(Path(args.meshcat_html), meshcat.StaticHtml())
+    lost = result.target_lost_intervals()
+    if lost:
+        total = sum(end - start for start, end in lost) + len(lost) * scenario.periods().kinematic_s
+        spans = ", ".join(f"{start:.2f}-{end:.2f} s" for start, end in lost[:5])
+        more = f" and {len(lost) - 5} more" if len(lost) > 5 else ""
+        print(
+            f"target lost {len(lost)} time(s), {total:.2f} s in all: {spans}{more}", file=sys.stderr
+        )
     status = (
         f"diverged at t={result.diverged_at:.6g} s"
         if result.diverged
@@ -179,6 +257,128 @@ def _simulate(args) -> int:
         file=sys.stderr,
     )
     return 0
+
+
+def _analyze(args) -> int:
+    scenario = _load(args)
+    from vs_drake.analysis import scenario_report
+
+    try:
+        report = scenario_report(scenario)
+    except ValueError as error:
+        raise UsageError(f"analyze: {error}") from None
+    if args.json:
+        print(json.dumps(report, indent=2, allow_nan=False))
+    else:
+        print(_analysis_table(report))
+    return 0
+
+
+def _analysis_table(report: dict) -> str:
+    robot = report["robot"]
+    if robot == "transfer_function":
+        robot += f" (T_s = {report['Ts'] * 1e3:.6g} ms, n = {report['n']})"
+    lines = [
+        f"{report['scenario'] or 'scenario'}",
+        f"  scheme {report['scheme']}, robot {robot}, T_h = {report['Th'] * 1e3:.6g} ms,"
+        f" d = {report['d']}, K = {report['K']:.6g} 1/s"
+        + (f", K_d = {report['Kd']:.6g}" if report["scheme"] == "pd" else "")
+        + (f", k_v = {report['kv']:.6g}" if report["kv"] != 1 else ""),
+        "closed-loop poles (z at T_h):",
+    ]
+    for pole in report["poles"]:
+        lines.append(f"  {complex(pole['re'], pole['im']):.6f}   |z| = {pole['abs']:.6f}")
+    verdict = "stable" if report["stable"] else "UNSTABLE"
+    lines.append(f"spectral radius: {report['spectral_radius']:.6f} ({verdict})")
+    if report["k_max"] is None:
+        lines.append("K_max: none (stable for every K > 0)")
+    else:
+        share = report["K"] / report["k_max"] if report["k_max"] > 0 else math.inf
+        lines.append(
+            f"K_max: {report['k_max']:.6g} 1/s (K_max·T_h = {report['k_max_Th']:.6g});"
+            f" K = {share:.4g}·K_max"
+        )
+    lines.append("steady-state error e(∞) for unit inputs (final-value theorem), m:")
+    lines.append(f"  {'input on':10s} {'position':>14s} {'velocity':>14s} {'acceleration':>14s}")
+    for source, label in (("target", "x_t"), ("dx_ref", "Δx_Ref")):
+        cells = [_error_cell(v) for v in report["steady_state_error"][source].values()]
+        lines.append(f"  {label:10s} " + " ".join(f"{c:>14s}" for c in cells))
+    lines.append("  (inputs: unit step, unit ramp t, t²/2; 0 = null error, Props. 2-4)")
+    lines += [f"note: {note}" for note in report["notes"]]
+    return "\n".join(lines)
+
+
+def _error_cell(value) -> str:
+    if value is None:
+        return "n/a (unstable)"
+    if isinstance(value, str):
+        return value
+    return "0" if value == 0 else f"{value:.6g}"
+
+
+class _FrameRecorder:
+    """Writes annotated frames (every K-th) and/or the whole stream as a video.
+
+    Frames go to a temporary folder renamed to DIR at the end and the video to a
+    temporary file renamed likewise, so a failed run leaves no partial output.
+    """
+
+    def __init__(self, frames_dir, every, video_path, scenario):
+        import tempfile
+
+        self._every = every
+        self._frames_dir = Path(frames_dir) if frames_dir else None
+        if (
+            self._frames_dir is not None
+            and self._frames_dir.exists()
+            and any(self._frames_dir.iterdir())
+        ):
+            raise UsageError(f"--frames: {str(self._frames_dir)!r} exists and is not empty")
+        self._staging = (
+            Path(tempfile.mkdtemp(prefix=".frames.", dir=self._frames_dir.parent or "."))
+            if self._frames_dir is not None
+            else None
+        )
+        self._video_path = Path(video_path) if video_path else None
+        self._video = None
+        self._fps = 1.0 / scenario.periods().kinematic_s
+
+    def __call__(self, frame):
+        import cv2
+
+        from vs_drake.vision import annotate_frame
+
+        image = annotate_frame(frame)
+        if self._staging is not None and frame.index % self._every == 0:
+            cv2.imwrite(str(self._staging / f"frame_{frame.index:06d}.png"), image)
+        if self._video_path is not None:
+            if self._video is None:
+                self._video_tmp = self._video_path.with_name(f".{self._video_path.name}.tmp.mp4")
+                height, width = image.shape[:2]
+                fourcc = cv2.VideoWriter_fourcc(*"mp4v")
+                self._video = cv2.VideoWriter(
+                    str(self._video_tmp), fourcc, self._fps, (width, height)
+                )
+            self._video.write(image)
+
+    def finish(self):
+        if self._video is not None:
+            self._video.release()
+            self._video_tmp.replace(self._video_path)
+        if self._staging is not None:
+            self._frames_dir.mkdir(parents=True, exist_ok=True)
+            for path in sorted(self._staging.iterdir()):
+                path.replace(self._frames_dir / path.name)
+            self._staging.rmdir()
+
+    def discard(self):
+        import shutil
+
+        if self._video is not None:
+            self._video.release()
+            self._video_tmp.unlink(missing_ok=True)
+        if self._staging is not None:
+            shutil.rmtree(self._staging, ignore_errors=True)
 
 
 def _reproduce(args) -> int:
@@ -197,7 +397,9 @@ def _reproduce(args) -> int:
         print(f"{name}:", file=sys.stderr)
         rows += FIGURES[name].run(out, quick=args.quick)
     write_rows_atomically(
-        out / "summary.csv", SUMMARY_COLUMNS, ([row[c] for c in SUMMARY_COLUMNS] for row in rows)
+        out / "summary.csv",
+        SUMMARY_COLUMNS,
+        ([row.get(c, "") for c in SUMMARY_COLUMNS] for row in rows),
     )
     failed = [r for r in rows if r["reproduced"] != "yes"]
     print(
@@ -208,7 +410,7 @@ def _reproduce(args) -> int:
     )
     for row in failed:
         print(
-            f"  not reproduced: {row['figure']}{row['panel']} {row['scheme']}: {row['claim']}",
+            f"  not reproduced: {row['figure']} {row['panel']} {row['scheme']}: {row['claim']}",
             file=sys.stderr,
         )
     return 0

@@ -35,7 +35,8 @@ def test_yaml_list_for_values_with_commas():
     "text,message",
     [
         ("K", "--grid: expected FIELD=SPEC, got 'K'"),
-        ("Kp=1,2", "--grid: unknown field 'Kp'"),
+        ("Kp=1,2", "--grid: unknown field 'Kp' (scenario has: name, scheme"),
+        ("predictor_options.a=1", "--grid: unknown field 'predictor_options.a' (predictor_"),
         ("K=1:60", "--grid K: expected start:stop:count (three numbers), got '1:60'"),
         ("K=1:a:3", "--grid K: expected start:stop:count"),
         ("K=1:2:0", "--grid K: count must be an integer >= 1, got '1:2:0'"),

@@ -1,13 +1,12 @@
 """plan_sweep: the grid product x seeds, each point validated as --set would validate it."""
 
-import dataclasses
 import json
 
 import pytest
 
-from vs_drake.scenario import Scenario, ScenarioError, load_scenario
+from vs_drake.scenario import ScenarioError, load_scenario, scenario_from_mapping
 from vs_drake.sweeps import plan as plan_module
-from vs_drake.sweeps.grid import GridAxis, parse_grid
+from vs_drake.sweeps.grid import parse_grid
 from vs_drake.sweeps.plan import plan_sweep, scenario_has_seed
 
 
@@ -28,9 +27,9 @@ def test_each_point_is_the_scenario_set_would_give():
     for point in plan_of("K=1:3:3", "scheme=proposed,corke").points:
         values = dict(point.parameters)
         expected = load_scenario(
-            "fig5a", ["t_final=2", f"K={values['K']}", f"scheme={values['scheme']}"]
+            "fig5a", ["t_final=2", f"K={values['K']}", f"scheme={values['scheme']}", "seed=0"]
         )
-        assert Scenario(**json.loads(point.scenario_json)) == expected
+        assert scenario_from_mapping(json.loads(point.scenario_json)) == expected
 
 
 def test_a_bad_grid_value_gets_the_message_set_gives():
@@ -50,7 +49,7 @@ def test_a_bad_grid_value_gets_the_message_set_gives():
         (["K=1,2"], ["K=3"], 1, "--grid K: the field is also given by --set"),
         (["K=1,2"], ["t_final=2"], 0, "--seeds: must be an integer >= 1, got 0"),
         (["K=1,2"], ["t_final=-2"], 1, "t_final: must be > 0, got -2.0"),
-        (["Th=0.04,1e-9"], ["t_final=2"], 1, "--grid Th=1e-9: t_final: gives more than"),
+        (["t_final=2,1e9"], [], 1, "--grid t_final=1e9: t_final: gives more than"),
     ],
 )
 def test_bad_sweeps_are_rejected(grids, overrides, seeds, message):
@@ -59,8 +58,36 @@ def test_bad_sweeps_are_rejected(grids, overrides, seeds, message):
     assert message in str(error.value)
 
 
-@pytest.mark.skipif(scenario_has_seed(), reason="the Scenario has a seed field now")
-def test_without_a_seed_field_the_seeds_share_one_scenario():
+def test_each_seed_is_its_own_scenario():
+    plan = plan_of("K=1,2", seeds=3)
+    assert scenario_has_seed() and plan.seeded
+    assert [json.loads(p.scenario_json)["seed"] for p in plan.points] == [0, 1, 2] * 2
+    assert len({p.scenario_json for p in plan.points}) == 6
+    for message, grids, overrides in (
+        ("use --seeds", ["seed=1,2"], []),
+        ("use --seeds", [], ["seed=3"]),
+    ):
+        with pytest.raises(ScenarioError, match=message):
+            plan_sweep("fig5a", overrides, [parse_grid(g) for g in grids])
+
+
+def test_the_seed_is_passed_as_the_override_seed_i(monkeypatch):
+    requests = []
+
+    def recording_load(source, overrides):
+        requests.append(list(overrides))
+        return load_scenario(source, overrides)
+
+    monkeypatch.setattr(plan_module, "load_scenario", recording_load)
+    plan_of("K=1,2", seeds=2)
+    assert requests[1:] == [  # the first is the base scenario, checked on its own
+        ["t_final=2", f"K={k}", f"seed={s}"] for k in (1, 2) for s in (0, 1)
+    ]
+
+
+def test_without_a_seed_field_the_seeds_share_one_scenario(monkeypatch):
+    # A Scenario without randomness (no seed field): the seeds are one simulation.
+    monkeypatch.setattr(plan_module, "scenario_has_seed", lambda: False)
     plan = plan_of("K=1,2", seeds=3)
     assert not plan.seeded
     for first, *others in (plan.points[0:3], plan.points[3:6]):
@@ -69,39 +96,13 @@ def test_without_a_seed_field_the_seeds_share_one_scenario():
     assert len({p.key for p in plan.points}) == 6
 
 
-@pytest.mark.skipif(not scenario_has_seed(), reason="the Scenario has no seed field yet")
-def test_with_a_seed_field_each_seed_is_its_own_scenario():
-    plan = plan_of("K=1,2", seeds=3)
-    assert plan.seeded
-    assert [json.loads(p.scenario_json)["seed"] for p in plan.points] == [0, 1, 2] * 2
-    with pytest.raises(ScenarioError, match="use --seeds"):
-        plan_of("seed=1,2")
-
-
-def test_the_seed_reaches_a_seeded_scenario_as_an_override(monkeypatch):
-    # Until the seed field is on main: a Scenario with one, and a loader that takes it.
-    @dataclasses.dataclass
-    class SeededScenario(Scenario):
-        seed: int = 0
-
-    requests = []
-
-    def load_with_seed(source, overrides):
-        requests.append(list(overrides))
-        seed = [int(o.split("=")[1]) for o in overrides if o.startswith("seed=")]
-        plain = load_scenario(source, [o for o in overrides if not o.startswith("seed=")])
-        return SeededScenario(**dataclasses.asdict(plain), seed=seed[0] if seed else 0)
-
-    monkeypatch.setattr(plan_module, "scenario_has_seed", lambda: True)
-    monkeypatch.setattr(plan_module, "load_scenario", load_with_seed)
-    plan = plan_of("K=1,2", seeds=2)
-    assert plan.seeded
-    assert requests[1:] == [  # the first is the base scenario, checked on its own
-        ["t_final=2", f"K={k}", f"seed={s}"] for k in (1, 2) for s in (0, 1)
+def test_nested_fields_are_swept_with_dots():
+    grid = "predictor_options.measurement_std_m=0.001,0.01"
+    plan = plan_of(grid, overrides=["t_final=2", "predictor=kalman_cv"])
+    assert plan.fields == ("predictor_options.measurement_std_m",)
+    cells = [dict(p.parameters)["predictor_options.measurement_std_m"] for p in plan.points]
+    assert cells == ["0.001", "0.01"]
+    stds = [
+        json.loads(p.scenario_json)["predictor_options"]["measurement_std_m"] for p in plan.points
     ]
-    assert [json.loads(p.scenario_json)["seed"] for p in plan.points] == [0, 1, 0, 1]
-    assert len({p.scenario_json for p in plan.points}) == 4
-    with pytest.raises(ScenarioError, match="use --seeds"):
-        plan_sweep("fig5a", [], [GridAxis("seed", ("1", "2"))])
-    with pytest.raises(ScenarioError, match="use --seeds"):
-        plan_sweep("fig5a", ["seed=3"], [])
+    assert stds == [0.001, 0.01]

@@ -11,6 +11,8 @@ from reference_loops import reference_loop
 import vs_drake
 from vs_drake.scenario import load_scenario
 from vs_drake.sweeps import run_point as run_point_module
+from vs_drake.sweeps.grid import parse_grid
+from vs_drake.sweeps.plan import plan_sweep
 from vs_drake.sweeps.run_point import METRIC_COLUMNS, run_point
 
 
@@ -27,7 +29,9 @@ def test_error_figures_equal_the_difference_equations():
     error = x_t - x_r  # Δx − Δx_Ref with Δx_Ref = 0
     last_5s = t >= 3 - 1e-9
     assert figures["max_abs_error_last_5s"] == pytest.approx(np.abs(error[last_5s]).max(), 1e-9)
-    assert figures["rms_error"] == pytest.approx(np.sqrt(np.mean(error**2)), rel=1e-9)
+    assert figures["rms_error_last_5s"] == pytest.approx(
+        np.sqrt(np.mean(error[last_5s] ** 2)), rel=1e-9
+    )
     assert figures["saturated_fraction"] == 0.0
     assert (figures["stable"], figures["verdict"], figures["diverged_at"]) == (True, "stable", "")
     assert figures["error"] == "" and figures["vs_drake_version"] == vs_drake.__version__
@@ -57,7 +61,8 @@ def test_verdicts_at_fig5d(scheme, verdict):
     assert figures["verdict"] == verdict and figures["stable"] is False
     if scheme == "corke":  # diverges: no steady state to measure
         assert 0 < figures["diverged_at"] < 20 and math.isinf(figures["growth_ratio"])
-        assert math.isnan(figures["max_abs_error_last_5s"]) and math.isnan(figures["rms_error"])
+        assert math.isnan(figures["max_abs_error_last_5s"])
+        assert math.isnan(figures["rms_error_last_5s"])
 
 
 def test_a_run_that_raises_is_an_error_row(monkeypatch):
@@ -68,7 +73,8 @@ def test_a_run_that_raises_is_an_error_row(monkeypatch):
     figures = run_point(scenario_json("fig5a"))
     assert figures["verdict"] == "error" and figures["stable"] == ""
     assert figures["error"] == "RuntimeError: solver exploded at step 12"
-    assert all(math.isnan(figures[k]) for k in ("growth_ratio", "rms_error", "saturated_fraction"))
+    numbers = ("growth_ratio", "rms_error_last_5s", "saturated_fraction")
+    assert all(math.isnan(figures[k]) for k in numbers)
     assert figures["wall_s"] >= 0 and tuple(figures) == METRIC_COLUMNS
 
 
@@ -78,3 +84,20 @@ def test_a_scenario_that_fails_validation_on_the_worker_is_an_error_row():
     figures = run_point(json.dumps(data))
     assert figures["verdict"] == "error"
     assert figures["error"] == "ScenarioError: K: must be >= 0, got [-1.0]"
+
+
+def test_a_row_depends_on_its_seed_and_on_nothing_else():
+    # Corke's scheme feeds the noisy camera back (the proposed one with the perfect
+    # predictor does not read it): seeded noise makes seeds differ, each reproducibly.
+    plan = plan_sweep(
+        "fig5a",
+        ["scheme=corke", "camera_noise_std=0.002", "t_final=2"],
+        [parse_grid("K=5")],
+        seeds=2,
+    )
+    first, second = (run_point(p.scenario_json) for p in plan.points)
+    assert first["rms_error_last_5s"] != second["rms_error_last_5s"]
+    again = run_point(plan.points[0].scenario_json)
+    assert {k: v for k, v in again.items() if k != "wall_s"} == {
+        k: v for k, v in first.items() if k != "wall_s"
+    }

@@ -1,8 +1,16 @@
 """One module per reproduced paper figure, each with ``run(out_dir, quick=False) -> rows``;
 ``sweep_heat_map`` draws the map of a sweep's results (``vs-drake plot-sweep``)."""
 
-from vs_drake.figures import fig5, fig6, fig7
+from vs_drake.figures import fig5, fig6, fig7, fig10, fig11, fig12, stability
 
-FIGURES = {"fig5": fig5, "fig6": fig6, "fig7": fig7}
+FIGURES = {
+    "fig5": fig5,
+    "fig6": fig6,
+    "fig7": fig7,
+    "fig10": fig10,
+    "fig11": fig11,
+    "fig12": fig12,
+    "stability": stability,
+}
 
 __all__ = ["FIGURES"]

@@ -33,11 +33,12 @@ __all__ = [
     "SUMMARY_COLUMNS",
     "ZERO_ERROR_M",
     "QUICK_T_FINAL_S",
+    "LINE_STYLES",
 ]
 
 ZERO_ERROR_M = 1e-6  # a steady-state error below this counts as null
 QUICK_T_FINAL_S = 6.0  # run length in quick (smoke-test) mode
-SUMMARY_COLUMNS = (
+SUMMARY_COLUMNS = (  # a row leaves blank the measures that do not apply to its figure
     "figure",
     "panel",
     "scheme",
@@ -45,6 +46,9 @@ SUMMARY_COLUMNS = (
     "verdict",
     "growth_ratio",
     "max_abs_error_last_5s",
+    "rms_error_last_revolution",  # m, turntable figures
+    "saturated_fraction",  # of the last revolution, turntable figures
+    "settling_time_s",  # 99 %, Fig. 10
     "diverged_at",
     "claim",
     "reproduced",
@@ -159,12 +163,13 @@ def _plot(figure: str, runs, path: Path, *, title: str) -> None:
             axis.grid(True, linewidth=0.3)
     axes[0][0].legend(fontsize=7, loc="best")
     fig.suptitle(title or figure, fontsize=10)
-    fig.tight_layout()
     save_figure(fig, path)
 
 
 def save_figure(fig, path: Path, *, dpi: int = 110) -> None:
-    """Writes ``fig`` (format from the suffix) through a temporary file, then closes it."""
+    """Lays ``fig`` out and writes it (format from the suffix: png, svg, pdf, ...) to a
+    temporary file beside ``path``, renamed over it when complete; closes the figure."""
+    fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     temporary = path.with_name(f".{path.name}.tmp")

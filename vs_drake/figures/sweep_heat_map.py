@@ -83,7 +83,6 @@ def plot_heat_map(heat_map: HeatMap, path: str | Path, *, title: str = "") -> li
     _label_axis(ax.yaxis, heat_map.y_field, heat_map.y_values, y_centres)
     ax.legend(handles=legend, fontsize=7, loc="upper left", bbox_to_anchor=(0, -0.12), ncol=3)
     ax.set_title(title, fontsize=9)
-    fig.tight_layout()
     save_figure(fig, Path(path))
     return notes
 

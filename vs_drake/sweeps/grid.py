@@ -4,7 +4,8 @@ SPEC is one of
 
 - ``start:stop:count``: ``count`` evenly spaced numbers from ``start`` to ``stop``,
   both included (``K=1:60:60`` is 1, 2, …, 60);
-- ``v1,v2,...``: a list (``d=0,1,2,4,8``, ``scheme=proposed,corke``);
+- ``v1,v2,...``: a list (``d=0,1,2,4,8``, ``scheme=proposed,corke``,
+  ``predictor_options.alpha=0.2,0.5``: nested fields with dots, as for ``--set``);
 - ``[v1, v2, ...]``: a YAML list, for values that contain commas or colons
   (``low_level_numerator=[[0.125, 0.1057], [0.2, 0.05]]``).
 
@@ -15,7 +16,6 @@ same parsing and validation as ``--set`` (:func:`vs_drake.scenario.load_scenario
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 from dataclasses import dataclass
@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 import yaml
 
-from vs_drake.scenario import Scenario, ScenarioError
+from vs_drake.scenario import ScenarioError, _parse_override
 
 __all__ = ["GridAxis", "parse_grid"]
 
@@ -44,9 +44,10 @@ def parse_grid(text: str) -> GridAxis:
     if not isinstance(text, str) or "=" not in text:
         raise ScenarioError(f"--grid: expected FIELD=SPEC, got {text!r}")
     field, spec = (part.strip() for part in text.split("=", 1))
-    known = [f.name for f in dataclasses.fields(Scenario)]
-    if field not in known:
-        raise ScenarioError(f"--grid: unknown field {field!r} (known: {', '.join(known)})")
+    try:  # the field names --set takes, nested ones with dots (predictor_options.alpha)
+        _parse_override(f"{field}=")
+    except ScenarioError as error:
+        raise ScenarioError(str(error).replace("--set:", "--grid:", 1)) from None
     if spec.startswith("["):
         values = _yaml_list(field, spec)
     elif ":" in spec:

@@ -128,27 +128,33 @@ def analytic_k_max(scenarios: dict, shape: tuple[int, int]) -> tuple[np.ndarray 
         return None, "no analytic limit: vs_drake.analysis (k_max) is not available"
     limit, cache, failures = np.full(shape, np.nan), {}, []
     for index, scenario in scenarios.items():
-        scheme, keywords = _k_max_arguments(scenario)
-        key = json.dumps([scheme, keywords], sort_keys=True)
-        if key not in cache:
-            try:
+        try:
+            scheme, keywords = _k_max_arguments(scenario)
+            key = json.dumps([scheme, keywords], sort_keys=True)
+            if key not in cache:
                 cache[key] = float(k_max(scheme, **keywords))
-            except (ValueError, NotImplementedError, ArithmeticError) as error:
-                cache[key] = math.nan
-                failures.append(f"{type(error).__name__}: {error}")
-        limit[index] = cache[key]
+            limit[index] = cache[key]
+        except (ValueError, NotImplementedError, ArithmeticError) as error:
+            failures.append(f"{type(error).__name__}: {error}")
     note = "analytic K_max from vs_drake.analysis.k_max"
     if failures:
-        note += f" (none for {len(failures)} case(s): {failures[0]})"
+        note += f" (none for {len(failures)} cell(s): {failures[0]})"
+    if any(s.get("predictor", "perfect") != "perfect" for s in scenarios.values()):
+        note += "; it assumes the perfect predictor (Assumption 1)"
     return limit, note
 
 
 def _k_max_arguments(scenario: dict) -> tuple[str, dict]:
-    """The scenario's fields as ``k_max(scheme, *, Th, d, n, robot, numerator, ...)`` takes them."""
+    """The scenario's fields as ``k_max(scheme, *, Th, d, n, robot, numerator, ...)`` takes
+    them (as ``vs_drake.analysis.loop_spec_from_scenario`` reads a Scenario): n counts
+    for the transfer_function robot only; one gain per axis is a ValueError."""
+    for name in ("K", "Kd"):
+        if len(scenario[name]) != 1:
+            raise ValueError(f"{name} must be one number for the analysis, got {scenario[name]}")
     return scenario["scheme"], dict(
         Th=float(scenario["Th"]),
         d=int(scenario["d"]),
-        n=int(scenario["n"]),
+        n=int(scenario["n"]) if scenario["robot"] == "transfer_function" else 1,
         robot=scenario["robot"],
         numerator=tuple(scenario["low_level_numerator"]),
         denominator=tuple(scenario["low_level_denominator"]),
@@ -158,7 +164,8 @@ def _k_max_arguments(scenario: dict) -> tuple[str, dict]:
 
 
 def _gain(scenario: dict) -> float:
-    return float(scenario["K"][0])
+    """K of a single-gain scenario (1/s); nan for one gain per axis."""
+    return float(scenario["K"][0]) if len(scenario["K"]) == 1 else math.nan
 
 
 def _select(rows: list[dict], fields: Sequence[str], where: Sequence[str]) -> list[dict]:

@@ -5,11 +5,12 @@ A sweep starts from one scenario (a file, a packaged name or the defaults, plus
 some of its fields through the same ``key=value`` mechanism as ``--set``, so a bad
 grid value fails with the message ``--set`` would give, before anything runs.
 
-Seeds: run ``i`` of a point has seed ``i`` (0 … seeds − 1). The seed reaches the
-scenario as the override ``seed=<i>`` when :class:`~vs_drake.scenario.Scenario` has a
-``seed`` field (seeded measurement noise). A Scenario without one has nothing random
-in it: the seed column is written all the same, and the runs of a point are the same
-simulation, seed after seed (:attr:`SweepPlan.seeded` is False then).
+Seeds: run ``i`` of a point has seed ``i`` (0 … seeds − 1), which reaches the
+scenario as the override ``seed=<i>`` (the scenario's ``seed`` seeds every random
+effect: camera noise, pixel noise, dropped frames). Should a Scenario have no
+``seed`` field, there is nothing random in it: the seed column is written all the
+same and the runs of a point are one simulation, seed after seed
+(:attr:`SweepPlan.seeded` is False then; ``vs-drake sweep`` says so).
 """
 
 from __future__ import annotations
@@ -108,7 +109,7 @@ def plan_sweep(
                 scenario_json = json.dumps(
                     dataclasses.asdict(scenario), sort_keys=True, separators=(",", ":")
                 )
-                parameters = tuple((f, _cell(getattr(scenario, f))) for f in fields)
+                parameters = tuple((f, _cell(_field_value(scenario, f))) for f in fields)
             if seed == 0:
                 if scenario_json in seen:
                     raise ScenarioError(
@@ -117,6 +118,14 @@ def plan_sweep(
                 seen[scenario_json] = where
             points.append(SweepPoint(parameters, seed, scenario_json))
     return SweepPlan(tuple(fields), seeds, seeded, tuple(points))
+
+
+def _field_value(scenario: Scenario, field: str):
+    """The value of a field, nested ones named with dots (``predictor_options.alpha``)."""
+    value = scenario
+    for part in field.split("."):
+        value = getattr(value, part)
+    return value
 
 
 def _cell(value) -> str:

@@ -32,12 +32,11 @@ __all__ = [
     "METRIC_COLUMNS",
     "run_point",
     "failed_run",
-    "rms_error",
     "saturated_fraction",
     "STEADY_STATE_WINDOW_S",
 ]
 
-STEADY_STATE_WINDOW_S = 5.0  # max |error| is taken over the last 5 s of a run
+STEADY_STATE_WINDOW_S = 5.0  # max |error| and RMS error are taken over the last 5 s
 MAX_MESSAGE_CHARS = 500
 
 METRIC_COLUMNS = (
@@ -45,7 +44,7 @@ METRIC_COLUMNS = (
     "verdict",  # stable | marginal | unstable (assess_stability) | error
     "growth_ratio",  # free response, max late / max early (inf if a run diverged)
     "max_abs_error_last_5s",  # m, max |Δx − Δx_Ref| over the last 5 s (nan if diverged)
-    "rms_error",  # m, RMS of Δx − Δx_Ref over every sample 0 … t_final (nan if diverged)
+    "rms_error_last_5s",  # m, RMS of Δx − Δx_Ref over the last 5 s (nan if diverged)
     "saturated_fraction",  # of the T_h intervals with |ẋ_rCont| at the limit (0 if none)
     "diverged_at",  # s, when the run left ±1e6 m; empty if it did not
     "wall_s",  # s, the worker's time for the row (both simulations included)
@@ -68,7 +67,7 @@ def run_point(scenario_json: str) -> dict:
         "verdict": stability.verdict,
         "growth_ratio": stability.growth_ratio,
         "max_abs_error_last_5s": result.max_abs_error(STEADY_STATE_WINDOW_S),
-        "rms_error": rms_error(result),
+        "rms_error_last_5s": result.rms_error(STEADY_STATE_WINDOW_S),
         "saturated_fraction": saturated_fraction(result),
         "diverged_at": result.diverged_at if result.diverged else "",
         "wall_s": time.perf_counter() - start,
@@ -85,7 +84,7 @@ def failed_run(message: str, wall_s: float = math.nan) -> dict:
         "verdict": "error",
         "growth_ratio": math.nan,
         "max_abs_error_last_5s": math.nan,
-        "rms_error": math.nan,
+        "rms_error_last_5s": math.nan,
         "saturated_fraction": math.nan,
         "diverged_at": "",
         "wall_s": wall_s,
@@ -94,19 +93,12 @@ def failed_run(message: str, wall_s: float = math.nan) -> dict:
     }
 
 
-def rms_error(result: SimulationResult) -> float:
-    """sqrt(mean((Δx(k) − Δx_Ref(k))²)) over every sample k; nan if the run diverged."""
-    if result.diverged or not result.t.size:
-        return math.nan
-    return float(np.sqrt(np.mean(np.square(result.error))))
-
-
 def saturated_fraction(result: SimulationResult) -> float:
     """Fraction of the intervals [t_k, t_{k+1}) of the run whose command is at ±limit.
 
     ẋ_rCont(k) is held over [t_k, t_{k+1}), so this is the fraction of the simulated
-    time (to t_final, or to the divergence) the robot is driven at the limit. The
-    controller clips to exactly ±saturation, so the comparison is exact.
+    time (to t_final, or to the divergence) the robot is driven at the limit, all axes
+    pooled. The controller clips to exactly ±saturation, so the comparison is exact.
     """
     limit = result.scenario.saturation
     held = result.u[:-1]  # the last sample's command acts after the run
