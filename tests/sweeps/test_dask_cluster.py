@@ -65,7 +65,7 @@ def test_cluster_and_process_pool_write_the_same_file_row_for_row(cluster, tmp_p
 def test_a_run_that_raises_on_the_cluster_is_an_error_row(cluster, plan, in_process_figures):
     data = dataclasses.asdict(load_scenario("fig5a", ["t_final=3"]))
     data["d"] = -1  # no plan makes this; the worker's own validation refuses it
-    bad = SweepPoint((("K", "10.0"), ("scheme", "proposed")), 7, json.dumps(data))
+    bad = SweepPoint((("K", "10.0"), ("scheme", "proposed")), 7, json.dumps(data), json.dumps(data))
     rows = run_all(cluster.scheduler_address, [*plan.points[:3], bad])
     assert rows[bad.key]["verdict"] == "error"
     assert rows[bad.key]["error"] == "ScenarioError: d: must be an integer in [0, 10000], got -1"

@@ -30,6 +30,9 @@ def test_each_point_is_the_scenario_set_would_give():
             "fig5a", ["t_final=2", f"K={values['K']}", f"scheme={values['scheme']}", "seed=0"]
         )
         assert scenario_from_mapping(json.loads(point.scenario_json)) == expected
+        # What a worker gets: the fields off their defaults, the same scenario.
+        assert scenario_from_mapping(json.loads(point.task_json)) == expected
+        assert len(point.task_json) < len(point.scenario_json) / 3
 
 
 def test_a_bad_grid_value_gets_the_message_set_gives():

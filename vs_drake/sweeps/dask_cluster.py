@@ -83,7 +83,7 @@ class DaskCluster:
 
         by_key = {_task_key(point): point for point in points}
         self._futures = self._client.map(
-            run_point, [p.scenario_json for p in by_key.values()], key=list(by_key), pure=False
+            run_point, [p.task_json for p in by_key.values()], key=list(by_key), pure=False
         )
         for future in as_completed(self._futures, loop=self._client.loop):
             point = by_key[future.key]

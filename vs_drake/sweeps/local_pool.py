@@ -85,7 +85,7 @@ class LocalPool:
         while (queue or in_flight) and not broken:
             while queue and len(in_flight) < RUNS_AHEAD_PER_WORKER * self.workers:
                 try:
-                    future = self._executor.submit(run_point, queue[0].scenario_json)
+                    future = self._executor.submit(run_point, queue[0].task_json)
                 except BrokenProcessPool:
                     broken = True
                     break
@@ -101,7 +101,7 @@ class LocalPool:
     def _run_alone(self, suspects: list[SweepPoint]) -> Iterator[tuple[SweepPoint, dict]]:
         for point in suspects:
             try:
-                figures = self._executor.submit(run_point, point.scenario_json).result()
+                figures = self._executor.submit(run_point, point.task_json).result()
             except BrokenProcessPool:
                 self._restart()
                 figures = failed_run("the worker process died running this point")

@@ -37,7 +37,8 @@ class SweepPoint:
 
     parameters: tuple[tuple[str, str], ...]  # (field, value as written in the CSV)
     seed: int
-    scenario_json: str  # dataclasses.asdict(scenario) as JSON: what a worker receives
+    scenario_json: str  # dataclasses.asdict(scenario) as JSON: the row's ``scenario``
+    task_json: str  # the fields that differ from the defaults: what a worker receives
 
     @property
     def key(self) -> tuple[str, str]:
@@ -96,6 +97,7 @@ def plan_sweep(
         raise ScenarioError(f"--grid: more than {MAX_RUNS} runs, got {runs}")
 
     load_scenario(source, overrides)  # the base must be valid before any grid point
+    defaults = dataclasses.asdict(Scenario())
     points, seen = [], {}
     for combination in itertools.product(*(axis.overrides() for axis in grids)):
         where = " ".join(combination) or "(no grid)"
@@ -106,9 +108,9 @@ def plan_sweep(
                     scenario = load_scenario(source, [*overrides, *combination, *seed_override])
                 except ScenarioError as error:
                     raise ScenarioError(f"--grid {where}: {error}") from None
-                scenario_json = json.dumps(
-                    dataclasses.asdict(scenario), sort_keys=True, separators=(",", ":")
-                )
+                fields_of_run = dataclasses.asdict(scenario)
+                scenario_json = _json(fields_of_run)
+                task_json = _json(_changed(fields_of_run, defaults))
                 parameters = tuple((f, _cell(_field_value(scenario, f))) for f in fields)
             if seed == 0:
                 if scenario_json in seen:
@@ -116,8 +118,28 @@ def plan_sweep(
                         f"--grid: {seen[scenario_json]} and {where} are the same scenario"
                     )
                 seen[scenario_json] = where
-            points.append(SweepPoint(parameters, seed, scenario_json))
+            points.append(SweepPoint(parameters, seed, scenario_json, task_json))
     return SweepPlan(tuple(fields), seeds, seeded, tuple(points))
+
+
+def _json(data: dict) -> str:
+    return json.dumps(data, sort_keys=True, separators=(",", ":"))
+
+
+def _changed(data: dict, defaults: dict) -> dict:
+    """The entries of ``data`` (nested mappings entry by entry) that differ from
+    ``defaults``: the same scenario, but a worker checks a few fields, not every one
+    (checking the whole of it costs as much as a tenth of a 20 s run)."""
+    changed = {}
+    for key, value in data.items():
+        default = defaults.get(key)
+        if isinstance(value, dict) and isinstance(default, dict):
+            value = _changed(value, default)
+            if value:
+                changed[key] = value
+        elif value != default or type(value) is not type(default):
+            changed[key] = value
+    return changed
 
 
 def _field_value(scenario: Scenario, field: str):

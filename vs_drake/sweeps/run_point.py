@@ -1,7 +1,8 @@
 """One run of a sweep, as a worker does it: scenario data in, one row of figures out.
 
-A worker receives nothing but the scenario (its fields as JSON text), builds its own
-diagram and returns the figures below. Everything a row holds depends only on the
+A worker receives nothing but the scenario (its fields as JSON text: all of them, or
+those that differ from the defaults), builds its own diagram and returns the figures
+below. Everything a row holds depends only on the
 scenario (and so on its seed), never on the worker, except ``wall_s``.
 
 Stability is judged by :func:`vs_drake.simulated_stability.assess_stability`: the
@@ -54,7 +55,7 @@ METRIC_COLUMNS = (
 
 
 def run_point(scenario_json: str) -> dict:
-    """Simulates one scenario (``dataclasses.asdict`` as JSON) and returns its figures."""
+    """Simulates one scenario (scenario fields as JSON) and returns its figures."""
     start = time.perf_counter()
     try:
         scenario = scenario_from_mapping(json.loads(scenario_json))
