@@ -6,7 +6,7 @@ proposed, corke — every point stable, so every run goes the full 20 s. Prints
 
 - bare: the same work done in this process, one point after the other, with nothing
   of the sweep around it: ``simulate`` and ``assess_stability``'s twin run, the two
-  simulations a row needs (the like-for-like baseline), mean over a sample of points;
+  simulations a row needs (the like-for-like baseline), mean over a random sample;
 - runs/s of the whole ``vs-drake sweep`` command (in this process, after the imports:
   planning and validating every point, the pool, the CSV) on 1 and 2 workers, the
   scaling 2 : 1 (target >= 1.8x) and the per-run overhead of 1 worker over bare
@@ -25,6 +25,7 @@ import argparse
 import csv
 import json
 import os
+import random
 import statistics
 import tempfile
 import threading
@@ -57,12 +58,17 @@ def sweep_arguments(runs: int) -> list[str]:
     ]
 
 
+def plan_of(arguments: list[str]):
+    grids = [parse_grid(arguments[i + 1]) for i, a in enumerate(arguments) if a == "--grid"]
+    return plan_sweep("fig5a", ["t_final=20"], grids)
+
+
 def bare_seconds_per_run(arguments: list[str], sample: int) -> tuple[float, float, float]:
     """Mean and median wall time, and mean CPU time, of simulate + the twin run, here."""
-    grids = [parse_grid(arguments[i + 1]) for i, a in enumerate(arguments) if a == "--grid"]
-    plan = plan_sweep("fig5a", ["t_final=20"], grids)
-    step = max(1, len(plan.points) // sample)
-    scenarios = [scenario_from_mapping(json.loads(p.scenario_json)) for p in plan.points[::step]]
+    plan = plan_of(arguments)
+    # A seeded random sample: a stride would pick one d and one scheme (grid order).
+    points = random.Random(0).sample(plan.points, min(sample, len(plan.points)))
+    scenarios = [scenario_from_mapping(json.loads(p.scenario_json)) for p in points]
     simulate(scenarios[0])  # warm-up
     walls, start_cpu = [], time.process_time()
     for scenario in scenarios:
@@ -75,7 +81,8 @@ def bare_seconds_per_run(arguments: list[str], sample: int) -> tuple[float, floa
 
 class DescendantsCpu(threading.Thread):
     """CPU seconds used by this process's descendants (the workers and their server),
-    each read every 0.1 s until it ends (so a worker's last 0.1 s may be missed)."""
+    each read every 0.5 s until it ends (a worker's last 0.5 s may be missed; reading
+    more often costs this process CPU the sweep would be charged for)."""
 
     def __init__(self):
         super().__init__(daemon=True)
@@ -84,7 +91,7 @@ class DescendantsCpu(threading.Thread):
 
     def run(self):
         me = psutil.Process()
-        while not self._done.wait(0.1):
+        while not self._done.wait(0.5):
             for child in me.children(recursive=True):
                 try:
                     times = child.cpu_times()
@@ -132,6 +139,10 @@ def main():
         f" of {args.bare_sample} sampled points, median {bare_median * 1e3:.1f} ms;"
         f" CPU {bare_cpu * 1e3:.1f} ms) = {1 / bare:.2f} runs/s"
     )
+    start = time.process_time()
+    plan_of(arguments)
+    plan_cpu = (time.process_time() - start) / args.runs
+    print(f"planning (every point checked as --set would): {plan_cpu * 1e3:.1f} ms CPU per run")
     rates = {}
     for workers in (int(w) for w in args.workers.split(",")):
         wall, cpu_here, cpu_workers, in_worker = sweep_seconds(
