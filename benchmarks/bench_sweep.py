@@ -40,6 +40,7 @@ from vs_drake.simulate import simulate
 from vs_drake.simulated_stability import assess_stability
 from vs_drake.sweeps.grid import parse_grid
 from vs_drake.sweeps.plan import plan_sweep
+from vs_drake.sweeps.run_point import run_point
 
 
 def sweep_arguments(runs: int) -> list[str]:
@@ -64,19 +65,26 @@ def plan_of(arguments: list[str]):
 
 
 def bare_seconds_per_run(arguments: list[str], sample: int) -> tuple[float, float, float]:
-    """Mean and median wall time, and mean CPU time, of simulate + the twin run, here."""
+    """Mean wall time, mean CPU time, and the worker's own run (``run_point``) over bare,
+    of simulate + the twin run in this process, over a random sample of points.
+
+    Each point is timed bare and as ``run_point`` back to back, so the ratio of the two
+    holds when other jobs make both slower."""
     plan = plan_of(arguments)
     # A seeded random sample: a stride would pick one d and one scheme (grid order).
     points = random.Random(0).sample(plan.points, min(sample, len(plan.points)))
-    scenarios = [scenario_from_mapping(json.loads(p.scenario_json)) for p in points]
-    simulate(scenarios[0])  # warm-up
-    walls, start_cpu = [], time.process_time()
-    for scenario in scenarios:
-        start = time.perf_counter()
+    simulate(scenario_from_mapping(json.loads(points[0].scenario_json)))  # warm-up
+    walls, rows, cpu = [], [], 0.0
+    for point in points:
+        scenario = scenario_from_mapping(json.loads(point.scenario_json))
+        start, start_cpu = time.perf_counter(), time.process_time()
         assess_stability(scenario, simulate(scenario))
         walls.append(time.perf_counter() - start)
-    cpu = (time.process_time() - start_cpu) / len(scenarios)
-    return statistics.fmean(walls), statistics.median(walls), cpu
+        cpu += time.process_time() - start_cpu
+        start = time.perf_counter()
+        run_point(point.task_json)
+        rows.append(time.perf_counter() - start)
+    return statistics.fmean(walls), cpu / len(points), sum(rows) / sum(walls) - 1
 
 
 class DescendantsCpu(threading.Thread):
@@ -133,11 +141,12 @@ def main():
     arguments = sweep_arguments(args.runs)
     print(f"load average before: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
-    bare, bare_median, bare_cpu = bare_seconds_per_run(arguments, args.bare_sample)
+    bare, bare_cpu, row_over_bare = bare_seconds_per_run(arguments, args.bare_sample)
     print(
         f"bare, in this process: {bare * 1e3:.1f} ms per run (simulate + twin, 20 s each; mean"
-        f" of {args.bare_sample} sampled points, median {bare_median * 1e3:.1f} ms;"
-        f" CPU {bare_cpu * 1e3:.1f} ms) = {1 / bare:.2f} runs/s"
+        f" of {args.bare_sample} sampled points; CPU {bare_cpu * 1e3:.1f} ms) ="
+        f" {1 / bare:.2f} runs/s; a worker's run_point (scenario checked, then the same)"
+        f" {row_over_bare * 100:+.1f} % over bare, timed back to back"
     )
     start = time.process_time()
     plan_of(arguments)
