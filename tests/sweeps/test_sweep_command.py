@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import psutil
 import pytest
+from cli_runner import run_cli
 from sweep_cases import CLI_ARGS, as_written
 
 from vs_drake.cli import main
@@ -73,13 +74,7 @@ def _running(process):
 
 def resume_and_check(out, rows_before):
     """Reruns the command: it skips the rows there, the file ends complete, in grid order."""
-    completed = subprocess.run(
-        [sys.executable, "-m", "vs_drake.cli", "sweep", *LONG_SWEEP, "--out", str(out)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    completed = run_cli("sweep", *LONG_SWEEP, "--out", out, cwd=ROOT, timeout=120)
     assert completed.returncode == 0, completed.stderr
     assert f"{len(rows_before)} already in {out}, {RUNS - len(rows_before)} to run" in (
         completed.stderr
@@ -145,21 +140,7 @@ def test_progress_bar_on_a_terminal_only(tmp_path):
     assert process.returncode == 0, shown.decode(errors="replace")
     assert b"12/12 [" in shown and b"run/s]" in shown  # count, elapsed<ETA, rate
 
-    quiet = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "vs_drake.cli",
-            "sweep",
-            *CLI_ARGS,
-            "--out",
-            str(tmp_path / "q.csv"),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    quiet = run_cli("sweep", *CLI_ARGS, "--out", tmp_path / "q.csv", cwd=ROOT, timeout=120)
     assert quiet.returncode == 0 and "run/s]" not in quiet.stderr and "%|" not in quiet.stderr
     # What it will do, that the seeds are alike (no seed field yet), what it did.
     assert all(line.startswith("sweep: ") for line in quiet.stderr.strip().splitlines())
