@@ -16,7 +16,8 @@ from vs_drake.simulate import CSV_COLUMNS, simulate
 def test_help_lists_the_commands():
     completed = run_cli("--help")
     assert completed.returncode == 0
-    for command in ("simulate", "analyze", "reproduce", "diagram", "scenarios"):
+    commands = ("simulate", "analyze", "reproduce", "diagram", "scenarios", "sweep", "plot-sweep")
+    for command in commands:
         assert command in completed.stdout
 
 

@@ -166,13 +166,19 @@ def _plot(figure: str, runs, path: Path, *, title: str) -> None:
     save_figure(fig, path)
 
 
-def save_figure(fig, path: Path) -> None:
-    """Writes ``fig`` to a temporary PNG beside ``path``, renamed over it when complete."""
+def save_figure(fig, path: Path, *, dpi: int = 110) -> None:
+    """Lays ``fig`` out and writes it (format from the suffix: png, svg, pdf, ...) to a
+    temporary file beside ``path``, renamed over it when complete; closes the figure."""
     fig.tight_layout()
-    temporary = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(temporary, dpi=110)
-    plt.close(fig)
-    temporary.replace(path)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    temporary = path.with_name(f".{path.name}.tmp")
+    try:
+        fig.savefig(temporary, dpi=dpi, format=path.suffix.lstrip(".").lower() or "png")
+        temporary.replace(path)
+    finally:
+        plt.close(fig)
+        temporary.unlink(missing_ok=True)
 
 
 def _position_limits(result: SimulationResult) -> tuple[float, float]:
