@@ -10,7 +10,8 @@ predicts d = the scenario's camera delay samples ahead.
 
 # No `from __future__ import annotations`: pydrake's yaml_load_typed reads the
 # dataclass field types, which must be types, not strings.
-from dataclasses import dataclass, fields, replace
+import functools
+from dataclasses import astuple, dataclass, fields, replace
 
 from vs_drake.systems.alpha_beta_predictors import AlphaBetaGammaPredictor, AlphaBetaPredictor
 from vs_drake.systems.extrapolation_predictor import (
@@ -165,8 +166,15 @@ def check_predictor_options(
 
     The chosen predictor is built as :func:`make_predictor` would; every other one is
     built too, without the gain options and with d = 0, so that a bad value is caught
-    whichever predictor a sweep later picks (a few ms).
+    whichever predictor a sweep later picks (a few ms, once per distinct set of options:
+    sweeps load thousands of scenarios that share them).
     """
+    _check_options(name, astuple(options), period_s, delay_steps)
+
+
+@functools.lru_cache(maxsize=256)
+def _check_options(name: str, values: tuple, period_s: float, delay_steps: int) -> None:
+    options = PredictorOptions(*values)
     make_predictor(name, options, period_s=period_s, delay_steps=delay_steps)
     without_gains = replace(options, **{option: None for option in GAIN_OPTIONS})
     for other in PREDICTORS:

@@ -55,6 +55,12 @@ MAX_DELAY_STEPS = 10_000  # d
 MAX_SEED = 2**64 - 1
 
 
+# libyaml's safe loader and dumper when PyYAML was built with it (same results, ~10×
+# faster: sweeps load thousands of scenarios), else PyYAML's pure-Python ones.
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_YAML_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+
 class ScenarioError(ValueError):
     """A scenario field has a bad value; the message names the field and the value."""
 
@@ -204,7 +210,7 @@ def load_scenario(source: str | Path | None = None, overrides: Iterable[str] = (
 def scenario_from_mapping(data: Mapping) -> Scenario:
     """Checks, loads (yaml_load_typed) and validates a mapping of scenario fields."""
     checked = _check_types(data)
-    text = yaml.safe_dump(checked, default_flow_style=True, sort_keys=True)
+    text = yaml.dump(checked, Dumper=_YAML_DUMPER, default_flow_style=True, sort_keys=True)
     scenario = yaml_load_typed(schema=Scenario, data=text)
     _validate(scenario)
     return scenario
@@ -221,7 +227,7 @@ def _read_source(source: str | Path) -> dict:
             f" (packaged: {', '.join(packaged_scenario_names())})"
         )
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = yaml.load(path.read_text(encoding="utf-8"), Loader=_YAML_LOADER)
     except (yaml.YAMLError, UnicodeDecodeError) as error:
         first_line = str(error).strip().splitlines()[0] if str(error).strip() else type(error)
         raise ScenarioError(f"scenario {str(path)!r}: not valid YAML ({first_line})") from None
@@ -251,7 +257,7 @@ def _parse_override(item: str) -> tuple[list[str], object]:
         if depth < len(path) - 1 and not dataclasses.is_dataclass(schema):
             raise ScenarioError(f"--set: {'.'.join(path[: depth + 1])!r} has no fields")
     try:
-        value = yaml.safe_load(text) if text.strip() else ""
+        value = yaml.load(text, Loader=_YAML_LOADER) if text.strip() else ""
     except yaml.YAMLError:
         value = text  # e.g. an expression YAML cannot read; the field check decides
     return path, value
