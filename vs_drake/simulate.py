@@ -157,12 +157,18 @@ def simulate(
     periods = scenario.periods()
     builder = DiagramBuilder()
     loop = builder.AddNamedSystem("loop", build_diagram(scenario))
-    ports = [loop.get_output_port(i) for i in range(loop.num_output_ports())]
-    loggers = {
-        port.get_name(): LogVectorOutput(port, builder, periods.kinematic_s)
-        for port in ports
-        if port.get_data_type() == PortDataType.kVectorValued
-    }
+    ports = [
+        loop.get_output_port(i)
+        for i in range(loop.num_output_ports())
+        if loop.get_output_port(i).get_data_type() == PortDataType.kVectorValued
+    ]
+    # One logger of all the outputs side by side: every system in the diagram costs every
+    # integration step something (the Cartesian experiment steps at 1 kHz).
+    sizes = [port.size() for port in ports]
+    stacked = builder.AddNamedSystem("logged_outputs", Multiplexer(sizes))
+    for index, port in enumerate(ports):
+        builder.Connect(port, stacked.get_input_port(index))
+    logger = LogVectorOutput(stacked.get_output_port(), builder, periods.kinematic_s)
     limits = np.full(scenario.num_axes, divergence_limit_m)
     if scenario.robot == "cartesian_urdf":
         from vs_drake.cartesian_experiment import travel_limits
@@ -196,18 +202,20 @@ def simulate(
         visualizer.PublishRecording()
     diverged = status.reason() == SimulatorStatus.ReturnReason.kReachedTerminationCondition
 
-    logs = {name: logger.FindLog(root_context) for name, logger in loggers.items()}
+    log = logger.FindLog(root_context)
+    rows = np.split(log.data(), np.cumsum(sizes)[:-1])
+    logs = {port.get_name(): data for port, data in zip(ports, rows, strict=True)}
     single_axis = scenario.num_axes == 1
 
     def samples(name):
-        data = logs[name].data()
+        data = logs[name]
         return data[0].copy() if single_axis and data.shape[0] == 1 else data.T.copy()
 
     signals = {key: samples(port) for key, port in _SIGNALS.items()}
     extras = {name: samples(name) for name in logs if name not in _SIGNALS.values()}
     return SimulationResult(
         scenario=scenario,
-        t=logs["robot_position"].sample_times().copy(),
+        t=log.sample_times().copy(),
         diverged_at=root_context.get_time() if diverged else None,
         wall_time_s=wall,
         extras=extras,
