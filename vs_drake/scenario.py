@@ -35,6 +35,8 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "load_scenario",
+    "parse_override",
+    "scenario_from_mapping",
     "packaged_scenario_names",
     "SCHEMES",
     "ROBOTS",
@@ -197,7 +199,7 @@ def load_scenario(source: str | Path | None = None, overrides: Iterable[str] = (
     """
     data = _read_source(source) if source is not None else {}
     for item in overrides:
-        path, value = _parse_override(item)
+        path, value = parse_override(item)
         target = data
         for part in path[:-1]:
             existing = target.get(part)
@@ -240,7 +242,8 @@ def _read_source(source: str | Path) -> dict:
     return dict(data)
 
 
-def _parse_override(item: str) -> tuple[list[str], object]:
+def parse_override(item: str) -> tuple[list[str], object]:
+    """``"a.b=value"`` -> (["a", "b"], value): the field path checked, the value as YAML."""
     if not isinstance(item, str) or "=" not in item:
         raise ScenarioError(f"--set: expected key=value, got {item!r}")
     key, text = item.split("=", 1)

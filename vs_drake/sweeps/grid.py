@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 import yaml
 
-from vs_drake.scenario import ScenarioError, _parse_override
+from vs_drake.scenario import ScenarioError, parse_override
 
 __all__ = ["GridAxis", "parse_grid"]
 
@@ -45,7 +45,7 @@ def parse_grid(text: str) -> GridAxis:
         raise ScenarioError(f"--grid: expected FIELD=SPEC, got {text!r}")
     field, spec = (part.strip() for part in text.split("=", 1))
     try:  # the field names --set takes, nested ones with dots (predictor_options.alpha)
-        _parse_override(f"{field}=")
+        parse_override(f"{field}=")
     except ScenarioError as error:
         raise ScenarioError(str(error).replace("--set:", "--grid:", 1)) from None
     if spec.startswith("["):
