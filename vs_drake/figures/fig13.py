@@ -40,35 +40,48 @@ from vs_drake.simulated_stability import assess_stability  # noqa: E402
 DELAY = 14  # frames: 0.56 s at 25 fps
 CALIBRATIONS = (1.0, 0.9)  # k_v: exact, and a 10 % scale error
 MAX_DELAY = 24  # the scan's upper end (0.96 s)
+COARSE_DELAYS = (1, 2, 4, 6, 8, 10, 12, 14, 17, 20, 24)
 CIRCLE = "0.177*cos(2*pi/2.5*t)"  # the marker's X on the turntable (Section 6.2)
 
 
 def first_unstable_delays(quick: bool) -> dict[tuple[str, float], int | None]:
     """For each (predictor, k_v): the smallest d in [1, MAX_DELAY] that is virtually
-    unstable, by bisection (all pairs advance together, one batch of runs a round);
-    None when even MAX_DELAY is not. Quick mode scans two predictors."""
+    unstable, or None. A coarse scan first (instability need not grow with d, so no
+    bisection over the whole range), then a bisection between the last stable and the
+    first unstable d of the scan. All pairs advance together, one batch of runs a round.
+    Quick mode scans two predictors."""
     t_final = 3.75 if quick else 5.0  # 1.5 or 2 revolutions; measured over the last
     predictors = ["perfect", "fuzzy"] if quick else list(PREDICTORS)
     pairs = [(p, kv) for p in predictors for kv in CALIBRATIONS]
-    low = {pair: 0 for pair in pairs}  # largest d known stable
-    high = {pair: None for pair in pairs}  # smallest d known unstable
-    probe = {pair: MAX_DELAY for pair in pairs}
-    while probe:
-        jobs = list(probe.items())
+    coarse = list(COARSE_DELAYS)
+
+    def unstable(jobs, label):
         runs = run_turntable_runs(
             "fig11",
             [[f"predictor={p}", f"kv={kv}", f"d={d}", f"t_final={t_final}"] for (p, kv), d in jobs],
-            label=f"fig13 delay scan, {len(jobs)} probes",
+            label=label,
         )
-        probe = {}
-        for (pair, d), run in zip(jobs, runs, strict=True):
-            if run.virtually_unstable:
+        return {job: run.virtually_unstable for job, run in zip(jobs, runs, strict=True)}
+
+    scan = unstable([(pair, d) for pair in pairs for d in coarse], "fig13 coarse delay scan")
+    low, high = {}, {}
+    for pair in pairs:
+        first = next((d for d in coarse if scan[(pair, d)]), None)
+        high[pair] = first
+        low[pair] = max((d for d in coarse if first is not None and d < first), default=0)
+    while True:
+        probes = [
+            (pair, (low[pair] + high[pair]) // 2)
+            for pair in pairs
+            if high[pair] is not None and high[pair] - low[pair] > 1
+        ]
+        if not probes:
+            return high
+        for (pair, d), is_unstable in unstable(probes, "fig13 bisection").items():
+            if is_unstable:
                 high[pair] = d
             else:
                 low[pair] = d
-            if high[pair] is not None and high[pair] - low[pair] > 1:
-                probe[pair] = (low[pair] + high[pair]) // 2
-    return high
 
 
 def run(out_dir: Path, quick: bool = False) -> list[dict]:
