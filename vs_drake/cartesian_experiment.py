@@ -207,11 +207,9 @@ def add_velocity_loops(builder: DiagramBuilder, hardware, reference, options, pe
         ),
     )
     builder.Connect(reference, controller.GetInputPort("velocity_reference"))
-    joints = builder.AddNamedSystem(
-        "joint_positions", MatrixGain(np.hstack([np.eye(3), np.zeros((3, 3))]))
+    builder.Connect(
+        hardware.plant.get_state_output_port(hardware.gantry), controller.GetInputPort("joint_state")
     )
-    builder.Connect(hardware.plant.get_state_output_port(hardware.gantry), joints.get_input_port())
-    builder.Connect(joints.get_output_port(), controller.GetInputPort("joint_position"))
     builder.Connect(
         controller.GetOutputPort("actuator_force"),
         hardware.plant.get_actuation_input_port(hardware.gantry),

@@ -28,7 +28,7 @@ def make(**overrides):
 def test_structure():
     pi = make(size=3)
     assert pi.GetInputPort("velocity_reference").size() == 3
-    assert pi.GetInputPort("joint_position").size() == 3
+    assert pi.GetInputPort("joint_state").size() == 6  # [q; v], the plant's
     assert pi.GetOutputPort("actuator_force").size() == 3
     assert pi.GetOutputPort("estimated_velocity").size() == 3
     context = pi.CreateDefaultContext()
@@ -43,7 +43,7 @@ def test_one_update_is_the_difference_equation():
     pi = make(proportional_gain_Ns_per_m=kp, integral_gain_N_per_m=ki, filter_time_constant_s=tau)
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [0.5])
-    pi.GetInputPort("joint_position").FixValue(context, [0.1003])
+    pi.GetInputPort("joint_state").FixValue(context, [0.1003, 0.0])
     # State: p(j−1) = 0.1, v_f(j−1) = 0.2, I(j−1) = 30 N, started.
     context.SetDiscreteState(0, [0.1, 0.2, 30.0, 1.0])
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
@@ -64,7 +64,7 @@ def test_first_sample_is_at_rest():
     pi = make(initial_integral_N=5.0)
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [0.0])
-    pi.GetInputPort("joint_position").FixValue(context, [3.0])  # wherever the axis is
+    pi.GetInputPort("joint_state").FixValue(context, [3.0, 0.0])  # wherever the axis is
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
     assert update.get_vector(0).get_value()[1] == 0.0  # no velocity from p(−1) = p(0)
     assert update.get_vector(1).get_value()[0] == 5.0  # the preloaded integral only
@@ -74,7 +74,7 @@ def test_anti_windup_stops_the_integral_at_the_limit():
     pi = make(force_limit_N=100.0, filter_time_constant_s=0.0)
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [10.0])  # far beyond reach
-    pi.GetInputPort("joint_position").FixValue(context, [0.0])
+    pi.GetInputPort("joint_state").FixValue(context, [0.0, 0.0])
     context.SetDiscreteState(0, [0.0, 0.0, 50.0, 1.0])
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
     assert update.get_vector(1).get_value()[0] == 100.0  # clamped
@@ -125,9 +125,7 @@ def test_closed_loop_on_a_mass_damper_matches_the_sampled_data_oracle_and_settle
         )
     )
     reference = builder.AddSystem(ConstantVectorSource([0.7]))
-    position = builder.AddSystem(LinearSystem(D=[[1.0, 0.0]]))
-    builder.Connect(plant.get_output_port(), position.get_input_port())
-    builder.Connect(position.get_output_port(), pi.GetInputPort("joint_position"))
+    builder.Connect(plant.get_output_port(), pi.GetInputPort("joint_state"))
     builder.Connect(reference.get_output_port(), pi.GetInputPort("velocity_reference"))
     builder.Connect(pi.GetOutputPort("actuator_force"), plant.get_input_port())
     log = LogVectorOutput(plant.get_output_port(), builder, TS)
@@ -172,8 +170,8 @@ def test_the_encoder_is_read_with_its_resolution():
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [0.0])
     context.SetDiscreteState(0, [0.0, 0.0, 0.0, 1.0])
-    pi.GetInputPort("joint_position").FixValue(context, [r / 3])
+    pi.GetInputPort("joint_state").FixValue(context, [r / 3, 0.0])
     assert pi.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).get_value()[1] == 0.0
-    pi.GetInputPort("joint_position").FixValue(context, [r])
+    pi.GetInputPort("joint_state").FixValue(context, [r, 0.0])
     velocity = pi.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).get_value()[1]
     assert velocity == pytest.approx(r / TS)

@@ -7,7 +7,6 @@ import math
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
-from vs_drake.systems.encoder import quantize
 from vs_drake.validation import check_axis_vector, check_period, check_size
 
 __all__ = ["VelocityPIController"]
@@ -17,8 +16,9 @@ class VelocityPIController(LeafSystem):
     r"""PI velocity control with an encoder velocity estimate, one loop per axis.
 
     At every t_j = j·T_s, from the encoder position p(j) = r·round(q(j)/r) of the joint
-    position q(j) (an encoder of resolution r, as
-    :class:`~vs_drake.systems.encoder.Encoder`: the control card reads it at T_s) and
+    position q(j) (read out of the axes' joint state [q; v] as the plant outputs it, by
+    an encoder of resolution r like :class:`~vs_drake.systems.encoder.Encoder`'s: the
+    control card reads it at T_s) and
     the held velocity reference v_ref(j) = ẋ_rCont(k) (Fig. 3):
 
     .. math::
@@ -43,7 +43,7 @@ class VelocityPIController(LeafSystem):
         name: VelocityPIController
         input_ports:
         - velocity_reference
-        - joint_position
+        - joint_state
         output_ports:
         - actuator_force
         - estimated_velocity
@@ -93,7 +93,8 @@ class VelocityPIController(LeafSystem):
         if not (isinstance(encoder_resolution_m, int | float) and encoder_resolution_m >= 0):
             raise ValueError(f"encoder_resolution_m must be >= 0, got {encoder_resolution_m!r}")
         self._resolution = float(encoder_resolution_m)
-        self._position_port = self.DeclareVectorInputPort("joint_position", size)
+        # The axes' joint state [q; v] as the plant gives it; only q is read (the encoder).
+        self._joint_state_port = self.DeclareVectorInputPort("joint_state", 2 * size)
         # Memory [p(j−1), v_f(j−1), I(j−1), started] is one state vector, read and written
         # whole (this runs at 1 kHz and every state access is a Python call); the force is a
         # state group of its own so that Drake, not Python, copies it to the plant's input.
@@ -130,29 +131,37 @@ class VelocityPIController(LeafSystem):
         return self._force_limit.copy()
 
     def _update(self, context, discrete_state):
-        # Scalar arithmetic over the (three) axes: cheaper than numpy on tiny vectors, and
-        # this runs at 1 kHz.
+        # This runs at 1 kHz and every pybind call costs about as much as the arithmetic of
+        # one axis, so: Drake hands ``discrete_state`` over holding the current values; the
+        # memory is read and rewritten in place through one view, and the axes are scalar
+        # Python (cheaper than numpy on three numbers).
         m = self._size
-        state = context.get_discrete_state(self._memory).get_value().tolist()
-        positions = quantize(self._position_port.Eval(context).tolist(), self._resolution)
+        memory = discrete_state.get_mutable_value(self._memory)
+        state = memory.tolist()
+        joint_state = self._joint_state_port.Eval(context).tolist()
         references = self._reference_port.Eval(context).tolist()
+        r = self._resolution
         inverse_period = 1.0 / self._period_s if state[-1] else 0.0
-        forces, integrals, velocities = [], [], []
+        positions, velocities, integrals, forces = [], [], [], []
         for i, (kp, ki_ts, limit, pole) in enumerate(self._axis_constants):
-            velocity = (
-                pole * state[m + i] + (1.0 - pole) * (positions[i] - state[i]) * inverse_period
-            )
+            q = joint_state[i]
+            position = r * round(q / r) if r else q
+            velocity = pole * state[m + i] + (1.0 - pole) * (position - state[i]) * inverse_period
             error = references[i] - velocity
             integral = state[2 * m + i]
             candidate = integral + ki_ts * error
             unsaturated = kp * error + candidate
-            force = (
-                limit if unsaturated > limit else -limit if unsaturated < -limit else unsaturated
-            )
             # Anti-windup by clamping: stop integrating while the error pushes into the limit.
-            winding_up = force != unsaturated and (error > 0) == (unsaturated > 0)
-            forces.append(force)
-            integrals.append(integral if winding_up else candidate)
+            if unsaturated > limit:
+                forces.append(limit)
+                integrals.append(integral if error > 0 else candidate)
+            elif unsaturated < -limit:
+                forces.append(-limit)
+                integrals.append(integral if error < 0 else candidate)
+            else:
+                forces.append(unsaturated)
+                integrals.append(candidate)
+            positions.append(position)
             velocities.append(velocity)
-        discrete_state.set_value(self._memory, positions + velocities + integrals + [1.0])
-        discrete_state.set_value(self._force, forces)
+        memory[:] = positions + velocities + integrals + [1.0]
+        discrete_state.get_mutable_value(self._force)[:] = forces
