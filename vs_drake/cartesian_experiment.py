@@ -208,7 +208,8 @@ def add_velocity_loops(builder: DiagramBuilder, hardware, reference, options, pe
     )
     builder.Connect(reference, controller.GetInputPort("velocity_reference"))
     builder.Connect(
-        hardware.plant.get_state_output_port(hardware.gantry), controller.GetInputPort("joint_state")
+        hardware.plant.get_state_output_port(hardware.gantry),
+        controller.GetInputPort("joint_state"),
     )
     builder.Connect(
         controller.GetOutputPort("actuator_force"),

@@ -11,13 +11,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from pydrake.systems.analysis import Simulator, SimulatorStatus
+from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, PortDataType
-from pydrake.systems.primitives import AffineSystem, LogVectorOutput, Multiplexer
+from pydrake.systems.primitives import AffineSystem, Multiplexer
 
 from vs_drake.builder import build_diagram
 from vs_drake.scenario import Scenario
-from vs_drake.systems.divergence_guard import DivergenceGuard
 from vs_drake.systems.frame_tap import FrameTap
 
 __all__ = ["SimulationResult", "simulate", "write_csv", "CSV_COLUMNS", "DIVERGENCE_LIMIT_M"]
@@ -140,13 +139,15 @@ def simulate(
 ) -> SimulationResult:
     """Simulates ``scenario`` from 0 to its t_final with Drake's Simulator.
 
-    Every vector output of the scenario's diagram is logged at t_k before the discrete
-    updates of t_k, i.e. the step-k values of the difference equations. A run whose
-    robot position leaves ±``divergence_limit_m`` (and, for the Cartesian robot, the
-    travel of its X and Y joints: the real machine would hit its end stops) or becomes
-    non-finite stops at that kinematic instant
-    (:class:`~vs_drake.systems.divergence_guard.DivergenceGuard`) and keeps the samples
-    so far, that one included; ``diverged_at`` says when.
+    The Simulator advances from one kinematic instant t_k to the next, and every vector
+    output of the scenario's diagram is read at t_k before the discrete updates of t_k,
+    i.e. the step-k values of the difference equations. (Reading them from Python at
+    25 Hz costs less than logger systems would: every system in the diagram costs every
+    1 kHz step of the Cartesian experiment something.) A run whose robot position leaves
+    ±``divergence_limit_m`` (and, for the Cartesian robot, the travel of its X and Y
+    joints: the real machine would hit its end stops) or becomes non-finite stops at
+    that kinematic instant and keeps the samples so far, that one included;
+    ``diverged_at`` says when.
 
     ``meshcat``: a pydrake Meshcat to record the run into (scenarios with geometry,
     robot cartesian_urdf); afterwards ``meshcat.StaticHtml()`` is a self-contained replay.
@@ -155,56 +156,63 @@ def simulate(
     ``frame_every``-th :class:`~vs_drake.systems.frame_tap.CameraFrame` as the run goes.
     """
     periods = scenario.periods()
-    builder = DiagramBuilder()
-    loop = builder.AddNamedSystem("loop", build_diagram(scenario))
+    loop = build_diagram(scenario)
     ports = [
         loop.get_output_port(i)
         for i in range(loop.num_output_ports())
         if loop.get_output_port(i).get_data_type() == PortDataType.kVectorValued
     ]
-    # One logger of all the outputs side by side: every system in the diagram costs every
-    # integration step something (the Cartesian experiment steps at 1 kHz).
-    sizes = [port.size() for port in ports]
-    stacked = builder.AddNamedSystem("logged_outputs", Multiplexer(sizes))
-    for index, port in enumerate(ports):
-        builder.Connect(port, stacked.get_input_port(index))
-    logger = LogVectorOutput(stacked.get_output_port(), builder, periods.kinematic_s)
     limits = np.full(scenario.num_axes, divergence_limit_m)
     if scenario.robot == "cartesian_urdf":
         from vs_drake.cartesian_experiment import travel_limits
 
         limits = np.minimum(limits, travel_limits(loop, scenario))
-    guard = builder.AddNamedSystem(
-        "divergence_guard",
-        DivergenceGuard(period_s=periods.kinematic_s, limit_m=limits, size=scenario.num_axes),
-    )
-    builder.Connect(loop.GetOutputPort("robot_position"), guard.get_input_port())
-    visualizer = _add_meshcat(builder, loop, meshcat, periods.kinematic_s) if meshcat else None
-    if on_frame is not None:
-        _add_frame_tap(builder, loop, on_frame, frame_every, periods.kinematic_s)
-    diagram = builder.Build()
+    visualizer = None
+    if meshcat is None and on_frame is None:
+        diagram = loop  # nothing around it: every system costs every 1 kHz step something
+    else:
+        builder = DiagramBuilder()
+        builder.AddNamedSystem("loop", loop)
+        if meshcat is not None:
+            visualizer = _add_meshcat(builder, loop, meshcat, periods.kinematic_s)
+        if on_frame is not None:
+            _add_frame_tap(builder, loop, on_frame, frame_every, periods.kinematic_s)
+        diagram = builder.Build()
     simulator = Simulator(diagram)
     if scenario.robot == "cartesian_urdf":
         from vs_drake.cartesian_experiment import configure_simulator
 
         configure_simulator(simulator, scenario)
     root_context = simulator.get_mutable_context()
-    t_end = (periods.num_samples(scenario.t_final) - 1) * periods.kinematic_s
+    context = loop.GetMyContextFromRoot(root_context)
+    robot_position = loop.GetOutputPort("robot_position")
+    num_samples = periods.num_samples(scenario.t_final)
+    rows = {port.get_name(): [] for port in ports}
+    times = []
+    diverged_at = None
     start = time.perf_counter()
-    status = simulator.Initialize()
+    simulator.Initialize()
     if visualizer is not None:
         visualizer.StartRecording(False)
-    if status.reason() != SimulatorStatus.ReturnReason.kReachedTerminationCondition:
-        status = simulator.AdvanceTo(t_end)
+    for k in range(num_samples):
+        # AdvanceTo(t_k) ends at t_k after its publishes, before its updates: the outputs
+        # read here are the step-k values (k·T_h is exactly the instant Drake's periodic
+        # events compute, so the run stops on it, not an ulp off).
+        t_k = k * periods.kinematic_s
+        if k:
+            simulator.AdvanceTo(t_k)
+        times.append(t_k)
+        for port in ports:
+            rows[port.get_name()].append(port.Eval(context))
+        # Plain comparisons: NaN fails them. The sample that diverged is kept.
+        if not all(-b <= x <= b for x, b in zip(robot_position.Eval(context), limits, strict=True)):
+            diverged_at = t_k
+            break
     wall = time.perf_counter() - start
     if visualizer is not None:
         visualizer.StopRecording()
         visualizer.PublishRecording()
-    diverged = status.reason() == SimulatorStatus.ReturnReason.kReachedTerminationCondition
-
-    log = logger.FindLog(root_context)
-    rows = np.split(log.data(), np.cumsum(sizes)[:-1])
-    logs = {port.get_name(): data for port, data in zip(ports, rows, strict=True)}
+    logs = {name: np.array(values).T for name, values in rows.items()}
     single_axis = scenario.num_axes == 1
 
     def samples(name):
@@ -215,8 +223,8 @@ def simulate(
     extras = {name: samples(name) for name in logs if name not in _SIGNALS.values()}
     return SimulationResult(
         scenario=scenario,
-        t=log.sample_times().copy(),
-        diverged_at=root_context.get_time() if diverged else None,
+        t=np.array(times),
+        diverged_at=diverged_at,
         wall_time_s=wall,
         extras=extras,
         **signals,
