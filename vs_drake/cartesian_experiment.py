@@ -69,8 +69,6 @@ def build_cartesian_diagram(scenario) -> Diagram:
     gantry_state = plant.get_state_output_port(hardware.gantry)
     encoders = add_encoders(builder, hardware, options)
     select_xy = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
-    tracking_axes = builder.AddNamedSystem("tracking_axes", MatrixGain(select_xy))
-    builder.Connect(encoders.get_output_port(), tracking_axes.get_input_port())
     velocities = builder.AddNamedSystem(
         "tracking_velocities", MatrixGain(np.hstack([np.zeros((2, 3)), select_xy]))
     )
@@ -115,7 +113,7 @@ def build_cartesian_diagram(scenario) -> Diagram:
         scenario,
         measurement=measurement,
         valid=valid,
-        robot_position=tracking_axes.get_output_port(),
+        robot_position=encoders.get_output_port(),
         true_target_position=x_t,
     )
 
@@ -178,9 +176,10 @@ def configure_simulator(simulator: Simulator, scenario) -> None:
 
 
 def add_encoders(builder: DiagramBuilder, hardware, options):
-    """The gantry's encoders as the kinematic loop reads them: quantised joint positions."""
+    """The X and Y encoders as the kinematic loop reads them: quantised joint positions."""
     encoders = builder.AddNamedSystem(
-        "encoders", Encoder(num_joints=3, resolution_m=options.encoder_resolution_m)
+        "encoders",
+        Encoder(num_joints=3, resolution_m=options.encoder_resolution_m, read_joints=[0, 1]),
     )
     builder.Connect(
         hardware.plant.get_state_output_port(hardware.gantry), encoders.get_input_port()

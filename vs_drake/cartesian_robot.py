@@ -7,7 +7,10 @@ missing. The plant is continuous (time_step = 0) and registered with a SceneGrap
 
 The turntable is driven like the paper's (an induction motor under a speed-controlled
 drive): a speed servo applies τ = b_t·(ω − φ̇) to the disk, so from rest it reaches ω
-with time constant J/b_t (0.05 s by default) and then turns at ω.
+with time constant J/b_t (0.05 s by default) and then turns at ω. Inside the plant
+that is joint damping b_t on the disk's joint plus a constant torque b_t·ω (the
+``turntable_drive`` source): the same τ, computed by MultibodyPlant itself rather
+than by a system re-evaluated at every derivative evaluation.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ import numpy as np
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import AffineSystem
+from pydrake.systems.primitives import ConstantVectorSource
 
 __all__ = ["CartesianModelError", "CartesianPlant", "add_cartesian_plant", "models_package_xml"]
 
@@ -39,7 +42,7 @@ class CartesianPlant:
     joints: list  # the gantry's prismatic joints, X, Y, Z
     force_limits_N: np.ndarray  # actuator effort limits, X, Y, Z
     z_carried_mass_kg: float  # what the Z actuator holds up against gravity
-    turntable_drive: object  # the AffineSystem applying the turntable torque
+    turntable_drive: object  # the source of the servo's constant torque b_t·ω
 
 
 def models_package_xml() -> str:
@@ -56,6 +59,8 @@ def add_cartesian_plant(builder: DiagramBuilder, options) -> CartesianPlant:
     parser.package_map().AddPackageXml(models_package_xml())
     gantry = _load(parser, options.gantry_model)
     turntable = _load(parser, options.turntable_model)
+    spin = _joint(plant, options.turntable_joint, turntable, "turntable_model")
+    spin.set_default_damping(options.turntable_drive_gain_Nms_per_rad)  # the servo's −b_t·φ̇
     plant.Finalize()
     for body_index in plant.GetFloatingBaseBodies():
         body = plant.get_body(body_index)
@@ -80,7 +85,6 @@ def add_cartesian_plant(builder: DiagramBuilder, options) -> CartesianPlant:
     for name in (options.camera_frame, options.marker_frame):
         if not plant.HasFrameNamed(name):
             raise CartesianModelError(f"the models have no frame named {name!r}")
-    spin = _joint(plant, options.turntable_joint, turntable, "turntable_model")
     if plant.num_actuated_dofs(turntable) != 0:
         raise CartesianModelError(
             "turntable_model: the disk is driven by the speed servo, not an actuator"
@@ -91,8 +95,7 @@ def add_cartesian_plant(builder: DiagramBuilder, options) -> CartesianPlant:
         plant.get_body(b).default_mass()
         for b in plant.GetBodiesKinematicallyAffectedBy([z_joint.index()])
     )
-    drive = builder.AddNamedSystem("turntable_drive", _speed_servo(plant, spin, options))
-    builder.Connect(plant.get_state_output_port(turntable), drive.get_input_port())
+    drive = builder.AddNamedSystem("turntable_drive", _speed_servo_torque(plant, spin, options))
     builder.Connect(drive.get_output_port(), plant.get_applied_generalized_force_input_port())
     spin.set_default_angle(options.initial_marker_angle_rad)
     return CartesianPlant(
@@ -125,17 +128,11 @@ def _joint(plant: MultibodyPlant, name: str, instance, field: str):
     return plant.GetJointByName(name, instance)
 
 
-def _speed_servo(plant: MultibodyPlant, joint, options) -> AffineSystem:
-    """τ = b_t (ω − φ̇) on the turntable joint, as generalized force on the whole plant."""
-    gain = options.turntable_drive_gain_Nms_per_rad
-    omega = options.turntable_speed_radps
-    nv = plant.num_velocities()
-    column = joint.velocity_start()
-    # Input: the turntable model's state [φ, φ̇]; output: the plant's generalized forces.
-    d = np.zeros((nv, 2))
-    d[column, 1] = -gain
-    y0 = np.zeros(nv)
-    y0[column] = gain * omega
-    return AffineSystem(
-        A=np.zeros((0, 0)), B=np.zeros((0, 2)), f0=np.zeros(0), C=np.zeros((nv, 0)), D=d, y0=y0
+def _speed_servo_torque(plant: MultibodyPlant, joint, options) -> ConstantVectorSource:
+    """The servo's constant part b_t·ω, as generalized force on the whole plant (its
+    −b_t·φ̇ part is the joint's damping)."""
+    torque = np.zeros(plant.num_velocities())
+    torque[joint.velocity_start()] = options.turntable_drive_gain_Nms_per_rad * (
+        options.turntable_speed_radps
     )
+    return ConstantVectorSource(torque)

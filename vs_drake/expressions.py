@@ -59,6 +59,7 @@ class Expression:
 
     text: str
     _evaluate: Callable[[np.ndarray], np.ndarray]
+    uses_time: bool  # False: a constant (no t in the text)
 
     def __call__(self, t):
         with np.errstate(all="ignore"):
@@ -76,7 +77,7 @@ def parse_expression(text: str) -> Expression:
         raise ExpressionError(f"expression longer than {MAX_LENGTH} characters")
     parser = _Parser(text)
     evaluate = parser.parse()
-    return Expression(text, evaluate)
+    return Expression(text, evaluate, parser.uses_time)
 
 
 class _Parser:
@@ -86,6 +87,7 @@ class _Parser:
         self._text = text
         self._tokens = self._tokenize(text)
         self._pos = 0
+        self.uses_time = False
         self._depth = 0
 
     def _tokenize(self, text: str) -> list[tuple[str, str, int]]:
@@ -190,6 +192,7 @@ class _Parser:
             return lambda t: np.full_like(t, number) if np.ndim(t) else np.float64(number)
         if kind == "name":
             if value == "t":
+                self.uses_time = True
                 return lambda t: t
             if value in _CONSTANTS:
                 constant = _CONSTANTS[value]

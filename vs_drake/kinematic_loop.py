@@ -14,8 +14,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from pydrake.systems.framework import DiagramBuilder, OutputPort
-from pydrake.systems.primitives import Adder
+from pydrake.systems.primitives import Adder, ConstantVectorSource
 
+from vs_drake.expressions import parse_expression
 from vs_drake.predictors import make_predictor
 from vs_drake.systems.camera_delay import CameraDelay
 from vs_drake.systems.expression_source import ExpressionSource
@@ -51,9 +52,7 @@ def add_kinematic_loop(
     """
     period = scenario.periods().kinematic_s
     size = scenario.num_axes
-    dx_ref = builder.AddNamedSystem(
-        "dx_ref", ExpressionSource(expressions=[scenario.dx_ref] * size)
-    ).GetOutputPort("signal")
+    dx_ref = _add_dx_ref(builder, scenario.dx_ref, size)
     delay = builder.AddNamedSystem(
         "camera_delay",
         CameraDelay(period_s=period, delay_steps=scenario.d, gain=scenario.kv, size=size),
@@ -108,6 +107,18 @@ def add_kinematic_loop(
         delayed_measurement=delay.GetOutputPort("delayed_measurement"),
         predicted_target_position=predictor.GetOutputPort("predicted_target_position"),
     )
+
+
+def _add_dx_ref(builder: DiagramBuilder, text: str, size: int) -> OutputPort:
+    """Δx_Ref(t): a C++ constant source when the text has no t (the usual 0), else an
+    ExpressionSource (every Python system costs each 1 kHz step of the Cartesian
+    experiment something, a constant source less)."""
+    expression = parse_expression(text)
+    if expression.uses_time:
+        source = ExpressionSource(expressions=[expression] * size)
+        return builder.AddNamedSystem("dx_ref", source).GetOutputPort("signal")
+    value = float(expression(0.0))
+    return builder.AddNamedSystem("dx_ref", ConstantVectorSource([value] * size)).get_output_port()
 
 
 def export_loop_outputs(

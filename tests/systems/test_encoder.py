@@ -35,6 +35,12 @@ def test_zero_resolution_is_exact_and_velocities_are_ignored():
     )
 
 
+def test_read_joints_selects_and_orders_the_encoders():
+    encoder = Encoder(num_joints=3, resolution_m=0.0, read_joints=[2, 0])
+    assert encoder.get_output_port().size() == 2
+    np.testing.assert_array_equal(_read(encoder, [0.1, 0.2, 0.3, 9.0, 9.0, 9.0]), [0.3, 0.1])
+
+
 def test_bad_arguments():
     with pytest.raises(ValueError, match="resolution_m must be >= 0"):
         Encoder(num_joints=3, resolution_m=-1e-6)
@@ -42,3 +48,6 @@ def test_bad_arguments():
         Encoder(num_joints=3, resolution_m=float("nan"))
     with pytest.raises(ValueError, match="size must be an integer >= 1"):
         Encoder(num_joints=0)
+    for bad in ([], [3], [-1], [True], [0.5]):
+        with pytest.raises(ValueError, match=r"read_joints must be a non-empty list .* \[0, 3\)"):
+            Encoder(num_joints=3, read_joints=bad)

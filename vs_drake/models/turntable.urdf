@@ -3,8 +3,9 @@
   The turntable of Perez-Vidal et al. (2009), Section 6.2: a disk on a revolute joint
   about the world Z axis, its top surface in the plane z = 0 (parallel to the robot's
   X-Y plane), with a coloured circular marker whose centre is 0.177 m from the axle.
-  The joint has no friction: set turning at omega = 2 pi / 2.5 rad/s it keeps turning
-  (the axis is vertical, so gravity exerts no torque).
+  The joint has no friction here: the drive (vs_drake/cartesian_robot.py) is a speed
+  servo tau = b_t (omega - phidot), given to the plant as joint damping b_t plus a constant
+  torque b_t omega, omega = 2 pi / 2.5 rad/s (the axis is vertical: gravity exerts no torque).
 -->
 <robot name="turntable">
   <material name="black"><color rgba="0.08 0.08 0.08 1"/></material>

@@ -27,9 +27,10 @@ class Encoder(LeafSystem):
         p = r \cdot \mathrm{round}(q / r)
 
     with r the resolution (m per count); r = 0 reports q exactly. Direct feedthrough,
-    stateless: sampled by whoever reads it (the velocity loop at T_s, the kinematic
-    loop at T_h). Quantisation is what makes the backward-difference velocity
-    estimate M(z) noisy and the low-pass filter of Section 6.2 worthwhile.
+    stateless: sampled by whoever reads it (the kinematic loop at T_h; the velocity
+    loop at T_s counts with the same resolution itself). Quantisation is what makes the
+    backward-difference velocity estimate M(z) noisy and the low-pass filter of
+    Section 6.2 worthwhile.
 
     .. pydrake_system::
 
@@ -42,22 +43,35 @@ class Encoder(LeafSystem):
     Args:
         num_joints: number of joints (the state has 2·num_joints entries).
         resolution_m: r (m per count), >= 0.
+        read_joints: the indices of the joints whose encoders are read, in output order
+            (default: all of them).
     """
 
-    def __init__(self, *, num_joints: int, resolution_m: float = 0.0):
+    def __init__(self, *, num_joints: int, resolution_m: float = 0.0, read_joints=None):
         super().__init__()
         check_size(num_joints)
+        read = list(range(num_joints)) if read_joints is None else list(read_joints)
+        if not read or any(
+            isinstance(j, bool) or not isinstance(j, int) or not 0 <= j < num_joints for j in read
+        ):
+            raise ValueError(
+                f"read_joints must be a non-empty list of joint indices in [0, {num_joints}),"
+                f" got {read_joints!r}"
+            )
+        self._read_joints = read
         if not (isinstance(resolution_m, int | float) and math.isfinite(resolution_m)):
             raise ValueError(f"resolution_m must be a finite number, got {resolution_m!r}")
         if resolution_m < 0:
             raise ValueError(f"resolution_m must be >= 0, got {resolution_m!r}")
         self._resolution = float(resolution_m)
-        self._num_joints = num_joints
         self._state_port = self.DeclareVectorInputPort("joint_state", 2 * num_joints)
         self._position_port = self.DeclareVectorOutputPort(
-            "measured_position", BasicVector(num_joints), self._calc_position
+            "measured_position",
+            BasicVector(len(read)),
+            self._calc_position,
+            prerequisites_of_calc={self._state_port.ticket()},
         )
 
     def _calc_position(self, context, output):
-        q = self._state_port.Eval(context)[: self._num_joints].tolist()
-        output.SetFromVector(quantize(q, self._resolution))
+        state = self._state_port.Eval(context)
+        output.SetFromVector(quantize([state[j] for j in self._read_joints], self._resolution))
