@@ -39,7 +39,6 @@ from pydrake.systems.primitives import (
 
 from vs_drake.cartesian_robot import GRAVITY_MPS2, add_cartesian_plant
 from vs_drake.kinematic_loop import add_kinematic_loop, export_loop_outputs
-from vs_drake.systems.command_hold import CommandHold
 from vs_drake.systems.encoder import Encoder
 from vs_drake.systems.frame_positions import FramePositions
 from vs_drake.systems.geometric_camera import GeometricCamera
@@ -117,16 +116,15 @@ def build_cartesian_diagram(scenario) -> Diagram:
         true_target_position=x_t,
     )
 
-    hold = builder.AddNamedSystem("command_hold", CommandHold(period_s=periods.kinematic_s, size=2))
-    builder.Connect(loop.velocity_command, hold.get_input_port())
     z_reference = builder.AddNamedSystem(
         "z_velocity_reference", ConstantVectorSource([options.z_velocity_reference_mps])
     )
     reference = builder.AddNamedSystem("velocity_reference", Multiplexer([2, 1]))
-    builder.Connect(hold.get_output_port(), reference.get_input_port(0))
+    builder.Connect(loop.velocity_command, reference.get_input_port(0))
     builder.Connect(z_reference.get_output_port(), reference.get_input_port(1))
+    # The PI reads the command at every t_k and holds it: the ZOH_Th of Fig. 3.
     controller = add_velocity_loops(
-        builder, hardware, reference.get_output_port(), options, periods.low_level_s
+        builder, hardware, reference.get_output_port(), options, periods, hold_ticks=periods.ratio
     )
 
     export_loop_outputs(
@@ -187,15 +185,18 @@ def add_encoders(builder: DiagramBuilder, hardware, options):
     return encoders
 
 
-def add_velocity_loops(builder: DiagramBuilder, hardware, reference, options, period_s):
-    """The PI velocity loops of X, Y, Z at T_s, from ``reference`` (m/s) to the actuators.
+def add_velocity_loops(
+    builder: DiagramBuilder, hardware, reference, options, periods, *, hold_ticks: int = 1
+):
+    """The PI velocity loops of X, Y, Z at T_s, from ``reference`` (m/s) to the actuators;
+    the reference is read every ``hold_ticks`` T_s and held.
 
     The PI reads the joint positions and counts them with the encoders' resolution
     itself (one system, not two Python calls, at 1 kHz)."""
     controller = builder.AddNamedSystem(
         "velocity_controller",
         VelocityPIController(
-            period_s=period_s,
+            period_s=periods.low_level_s,
             proportional_gain_Ns_per_m=options.proportional_gain_Ns_per_m,
             integral_gain_N_per_m=options.integral_gain_N_per_m,
             force_limit_N=hardware.force_limits_N,
@@ -203,6 +204,7 @@ def add_velocity_loops(builder: DiagramBuilder, hardware, reference, options, pe
             encoder_resolution_m=options.encoder_resolution_m,
             initial_integral_N=[0.0, 0.0, hardware.z_carried_mass_kg * GRAVITY_MPS2],
             size=3,
+            reference_period_ticks=hold_ticks,
         ),
     )
     builder.Connect(reference, controller.GetInputPort("velocity_reference"))
@@ -243,13 +245,16 @@ def simulate_velocity_step(
     if axis not in (0, 1, 2):
         raise ValueError(f"axis must be 0, 1 or 2, got {axis!r}")
     options = scenario.cartesian
-    period = scenario.periods().low_level_s
+    periods = scenario.periods()
+    period = periods.low_level_s
     builder = DiagramBuilder()
     hardware = add_cartesian_plant(builder, options)
     step = np.zeros(3)
     step[axis] = speed_mps
     reference = builder.AddNamedSystem("velocity_reference", ConstantVectorSource(step))
-    controller = add_velocity_loops(builder, hardware, reference.get_output_port(), options, period)
+    controller = add_velocity_loops(
+        builder, hardware, reference.get_output_port(), options, periods
+    )
     gantry_state = hardware.plant.get_state_output_port(hardware.gantry)
     state_log = LogVectorOutput(gantry_state, builder, period)
     estimate_log = LogVectorOutput(controller.GetOutputPort("estimated_velocity"), builder, period)

@@ -44,8 +44,8 @@ def test_one_update_is_the_difference_equation():
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [0.5])
     pi.GetInputPort("joint_state").FixValue(context, [0.1003, 0.0])
-    # State: p(j−1) = 0.1, v_f(j−1) = 0.2, I(j−1) = 30 N, started.
-    context.SetDiscreteState(0, [0.1, 0.2, 30.0, 1.0])
+    # Memory: p(j−1) = 0.1, v_f(j−1) = 0.2, I(j−1) = 30 N, v_ref(j−1) = 0, tick j = 1.
+    context.SetDiscreteState(0, [0.1, 0.2, 30.0, 0.0, 1.0])
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
     a = math.exp(-TS / tau)
     v_hat = (0.1003 - 0.1) / TS  # M(z) = (z − 1)/(T_s z)
@@ -54,7 +54,7 @@ def test_one_update_is_the_difference_equation():
     integral = 30.0 + ki * TS * e
     force = kp * e + integral
     np.testing.assert_allclose(
-        update.get_vector(0).get_value(), [0.1003, v_f, integral, 1.0], rtol=1e-14
+        update.get_vector(0).get_value(), [0.1003, v_f, integral, 0.5, 2.0], rtol=1e-14
     )
     assert update.get_vector(1).get_value()[0] == pytest.approx(force, rel=1e-14)
     assert update.get_vector(0).get_value()[1] == pytest.approx(v_f, rel=1e-14)
@@ -75,16 +75,35 @@ def test_anti_windup_stops_the_integral_at_the_limit():
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [10.0])  # far beyond reach
     pi.GetInputPort("joint_state").FixValue(context, [0.0, 0.0])
-    context.SetDiscreteState(0, [0.0, 0.0, 50.0, 1.0])
+    context.SetDiscreteState(0, [0.0, 0.0, 50.0, 0.0, 1.0])
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
     assert update.get_vector(1).get_value()[0] == 100.0  # clamped
     assert update.get_vector(0).get_value()[2] == 50.0  # integral held, not 50 + Ki·Ts·e
     # Still saturated, but an error that pulls back out of the limit integrates again.
-    context.SetDiscreteState(0, [0.0, 0.0, 500.0, 1.0])
+    context.SetDiscreteState(0, [0.0, 0.0, 500.0, 0.0, 1.0])
     pi.GetInputPort("velocity_reference").FixValue(context, [-0.01])
     update = pi.EvalUniquePeriodicDiscreteUpdate(context)
     assert update.get_vector(1).get_value()[0] == 100.0
     assert update.get_vector(0).get_value()[2] == pytest.approx(500.0 - 10000.0 * TS * 0.01)
+
+
+def test_the_reference_is_read_every_n_ticks_and_held():
+    """v_ref(j) = r(n·floor(j/n)): with n = 3 a new reference at ticks 1, 2 is not seen
+    until tick 3 (the ZOH_Th of Fig. 3 when n = T_h/T_s); the integral shows which."""
+    ki = 10000.0
+    pi = make(reference_period_ticks=3, filter_time_constant_s=0.0, integral_gain_N_per_m=ki)
+    context = pi.CreateDefaultContext()
+    pi.GetInputPort("joint_state").FixValue(context, [0.0, 0.0])  # v_f stays 0: e = v_ref
+    integrals = []
+    for j, reference in enumerate([0.1, 0.2, 0.3, 0.4, 0.5]):
+        pi.GetInputPort("velocity_reference").FixValue(context, [reference])
+        update = pi.EvalUniquePeriodicDiscreteUpdate(context)
+        memory = update.get_vector(0).get_value()
+        assert memory[-1] == j + 1  # the tick count
+        context.SetDiscreteState(0, memory)
+        integrals.append(memory[2])
+    held = [0.1, 0.1, 0.1, 0.4, 0.4]  # read at j = 0 and j = 3
+    np.testing.assert_allclose(integrals, np.cumsum(held) * ki * TS, rtol=1e-14)
 
 
 def _mass_damper_oracle(m, b, kp, ki, limit, tau, steps, v_ref):
@@ -156,6 +175,8 @@ def test_closed_loop_on_a_mass_damper_matches_the_sampled_data_oracle_and_settle
         ),
         (dict(size=0), "size must be an integer >= 1"),
         (dict(encoder_resolution_m=-1e-6), "encoder_resolution_m must be >= 0"),
+        (dict(reference_period_ticks=0), "reference_period_ticks must be an integer >= 1"),
+        (dict(reference_period_ticks=2.5), "reference_period_ticks must be an integer >= 1"),
     ],
 )
 def test_bad_arguments(overrides, message):
@@ -169,7 +190,7 @@ def test_the_encoder_is_read_with_its_resolution():
     pi = make(encoder_resolution_m=r, filter_time_constant_s=0.0)
     context = pi.CreateDefaultContext()
     pi.GetInputPort("velocity_reference").FixValue(context, [0.0])
-    context.SetDiscreteState(0, [0.0, 0.0, 0.0, 1.0])
+    context.SetDiscreteState(0, [0.0, 0.0, 0.0, 0.0, 1.0])
     pi.GetInputPort("joint_state").FixValue(context, [r / 3, 0.0])
     assert pi.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).get_value()[1] == 0.0
     pi.GetInputPort("joint_state").FixValue(context, [r, 0.0])

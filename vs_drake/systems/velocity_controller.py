@@ -18,11 +18,12 @@ class VelocityPIController(LeafSystem):
     At every t_j = j·T_s, from the encoder position p(j) = r·round(q(j)/r) of the joint
     position q(j) (read out of the axes' joint state [q; v] as the plant outputs it, by
     an encoder of resolution r like :class:`~vs_drake.systems.encoder.Encoder`'s: the
-    control card reads it at T_s) and
-    the held velocity reference v_ref(j) = ẋ_rCont(k) (Fig. 3):
+    control card reads it at T_s) and the velocity reference v_ref(j):
 
     .. math::
 
+        v_{ref}(j) &= r\big(n \lfloor j/n \rfloor\big)
+            \quad\text{(the reference input, sampled every } n \text{ ticks and held)} \\
         \hat v(j) &= M(z)\,p = \frac{p(j) - p(j-1)}{T_s}
             \quad\text{(backward Euler, Section 2)} \\
         v_f(j) &= a\,v_f(j-1) + (1 - a)\,\hat v(j), \quad a = e^{-T_s/\tau}
@@ -32,6 +33,11 @@ class VelocityPIController(LeafSystem):
             \quad\text{i.e. } D(z) = K_p + K_i T_s \tfrac{z}{z-1} \\
         I(j) &= I(j-1) + K_i T_s\,e(j) \quad\text{unless the force is saturated and } e(j)
             \text{ pushes further into the limit (anti-windup by clamping).}
+
+    With n = T_h/T_s the reference is the kinematic command ẋ_rCont(k), read at t_k and
+    held until t_{k+1}: the ZOH_Th of Fig. 3, i.e. the control card latching the command
+    the vision loop sends every T_h. It is read at t_k itself, so the update of t_k
+    already uses ẋ_rCont(k) (no extra fast period of delay). n = 1 reads it every tick.
 
     The force F(j) is held over [t_j, t_{j+1}) (the ZOH_Ts of Fig. 3): the output is
     state, so the continuous plant sees a piecewise-constant force computed from the
@@ -57,6 +63,7 @@ class VelocityPIController(LeafSystem):
         encoder_resolution_m: r (m per count), >= 0; 0 reads q exactly.
         initial_integral_N: I(−1) per axis (N).
         size: number of axes.
+        reference_period_ticks: n >= 1, read the reference every n ticks and hold it.
     """
 
     def __init__(
@@ -70,6 +77,7 @@ class VelocityPIController(LeafSystem):
         encoder_resolution_m: float = 0.0,
         initial_integral_N=0.0,
         size: int = 1,
+        reference_period_ticks: int = 1,
     ):
         super().__init__()
         self._period_s = check_period("period_s", period_s)
@@ -88,6 +96,10 @@ class VelocityPIController(LeafSystem):
         tau = check_axis_vector("filter_time_constant_s", filter_time_constant_s, size, minimum=0.0)
         self._filter_pole = np.array([math.exp(-self._period_s / t) if t > 0 else 0.0 for t in tau])
         initial_integral = check_axis_vector("initial_integral_N", initial_integral_N, size)
+        n = reference_period_ticks
+        if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+            raise ValueError(f"reference_period_ticks must be an integer >= 1, got {n!r}")
+        self._reference_period_ticks = float(n)
 
         self._reference_port = self.DeclareVectorInputPort("velocity_reference", size)
         if not (isinstance(encoder_resolution_m, int | float) and encoder_resolution_m >= 0):
@@ -95,11 +107,13 @@ class VelocityPIController(LeafSystem):
         self._resolution = float(encoder_resolution_m)
         # The axes' joint state [q; v] as the plant gives it; only q is read (the encoder).
         self._joint_state_port = self.DeclareVectorInputPort("joint_state", 2 * size)
-        # Memory [p(j−1), v_f(j−1), I(j−1), started] is one state vector, read and written
-        # whole (this runs at 1 kHz and every state access is a Python call); the force is a
-        # state group of its own so that Drake, not Python, copies it to the plant's input.
+        # Memory [p(j−1), v_f(j−1), I(j−1), v_ref(j−1), j] is one state vector, read and
+        # written whole (this runs at 1 kHz and every state access is a Python call); the
+        # force is a state group of its own so that Drake, not Python, copies it to the
+        # plant's input. The tick count j (exact in a double) says when to read the
+        # reference; j = 0 is the first sample, at rest before it.
         self._memory = self.DeclareDiscreteState(
-            np.concatenate([np.zeros(2 * size), initial_integral, [0.0]])
+            np.concatenate([np.zeros(2 * size), initial_integral, np.zeros(size), [0.0]])
         )
         self._force = self.DeclareDiscreteState(size)
         self.DeclarePeriodicDiscreteUpdateEvent(self._period_s, 0.0, self._update)
@@ -139,9 +153,13 @@ class VelocityPIController(LeafSystem):
         memory = discrete_state.get_mutable_value(self._memory)
         state = memory.tolist()
         joint_state = self._joint_state_port.Eval(context).tolist()
-        references = self._reference_port.Eval(context).tolist()
+        tick = state[-1]
+        if tick % self._reference_period_ticks == 0.0:
+            references = self._reference_port.Eval(context).tolist()
+        else:
+            references = state[3 * m : 4 * m]
         r = self._resolution
-        inverse_period = 1.0 / self._period_s if state[-1] else 0.0
+        inverse_period = 1.0 / self._period_s if tick else 0.0
         positions, velocities, integrals, forces = [], [], [], []
         for i, (kp, ki_ts, limit, pole) in enumerate(self._axis_constants):
             q = joint_state[i]
@@ -163,5 +181,5 @@ class VelocityPIController(LeafSystem):
                 integrals.append(candidate)
             positions.append(position)
             velocities.append(velocity)
-        memory[:] = positions + velocities + integrals + [1.0]
+        memory[:] = positions + velocities + integrals + references + [tick + 1.0]
         discrete_state.get_mutable_value(self._force)[:] = forces
