@@ -5,7 +5,7 @@ plant — simulated in-process with simulate(); prints wall time and real-time f
 (best and median of several runs after a warm-up) per scheme. Target: real-time
 factor >= 25.
 
-    python benchmarks/bench_turntable.py [--repeats 5] [--scenario fig11]
+    python benchmarks/bench_turntable.py [--repeats 7] [--scenario fig11]
 """
 
 import argparse
@@ -18,7 +18,7 @@ from vs_drake.simulate import simulate
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--scenario", default="fig11")
     args = parser.parse_args()
     for scheme in ("proposed", "corke"):

@@ -5,14 +5,14 @@ two discrete rates — the kinematic loops at T_h (40 ms, 25 fps) and the PI vel
 loops at T_s = T_h/n (1 ms with n = 40), their instants coinciding exactly::
 
     "plant" ─ body poses ─► "frames" camera, marker XY ─► "camera" Δx = x_t − x_r
-       │                                                        │
-       │ gantry state ─► "encoders" (quantised q) ─► "tracking_axes" x_r(X, Y)
-       │                          │                             ▼
-       │                          │         kinematic loop (V(z), E(z), controller, K_x, K_y)
-       │                          ▼                             │ ẋ_rCont(k)
-       └◄─ force ── "velocity_controller" PI at T_s ◄── "command_hold" ZOH_Th (X, Y)
-                       ▲                                  + "z_velocity_reference" (Z holds)
-                       └── "turntable_drive" keeps the disk at ω
+     ▲ │                                                        │
+     │ ├─ gantry state ─► "encoders" (quantised q of X, Y) ─► x_r(k)
+     │ │                                                        ▼
+     │ │                            kinematic loop (V(z), E(z), controller, K_x, K_y)
+     │ ▼ gantry state                                           │ ẋ_rCont(k)
+     ├── force ── "velocity_controller" PI at T_s ◄── "velocity_reference" [ẋ_rCont; Z: 0]
+     │              (reads the command at every t_k and holds it: the ZOH_Th)
+     └── "turntable_drive" b_t·ω (with the joint's damping b_t: the speed servo)
 
 X and Y each run their own kinematic loop (their own K); Z holds its position (its
 PI on a zero velocity reference integrates the position error; its integral starts
