@@ -10,8 +10,8 @@ loops at T_s = T_h/n (1 ms with n = 40), their instants coinciding exactly::
      │ │                                                        ▼
      │ │                            kinematic loop (V(z), E(z), controller, K_x, K_y)
      │ ▼ gantry state                                           │ ẋ_rCont(k)
-     ├── force ── "velocity_controller" PI at T_s ◄── "velocity_reference" [ẋ_rCont; Z: 0]
-     │              (reads the command at every t_k and holds it: the ZOH_Th)
+     ├── force ── "velocity_controller" PI at T_s ◄───────────────────────┘
+     │     (reads ẋ_rCont of X, Y at every t_k and holds it: the ZOH_Th; Z's reference: 0)
      └── "turntable_drive" b_t·ω (with the joint's damping b_t: the speed servo)
 
 X and Y each run their own kinematic loop (their own K); Z holds its position (its
@@ -33,8 +33,6 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import (
     ConstantVectorSource,
     LogVectorOutput,
-    MatrixGain,
-    Multiplexer,
 )
 
 from vs_drake.cartesian_robot import GRAVITY_MPS2, add_cartesian_plant
@@ -67,11 +65,6 @@ def build_cartesian_diagram(scenario) -> Diagram:
 
     gantry_state = plant.get_state_output_port(hardware.gantry)
     encoders = add_encoders(builder, hardware, options)
-    select_xy = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
-    velocities = builder.AddNamedSystem(
-        "tracking_velocities", MatrixGain(np.hstack([np.zeros((2, 3)), select_xy]))
-    )
-    builder.Connect(gantry_state, velocities.get_input_port())
 
     frames = builder.AddNamedSystem(
         "frames",
@@ -116,15 +109,16 @@ def build_cartesian_diagram(scenario) -> Diagram:
         true_target_position=x_t,
     )
 
-    z_reference = builder.AddNamedSystem(
-        "z_velocity_reference", ConstantVectorSource([options.z_velocity_reference_mps])
-    )
-    reference = builder.AddNamedSystem("velocity_reference", Multiplexer([2, 1]))
-    builder.Connect(loop.velocity_command, reference.get_input_port(0))
-    builder.Connect(z_reference.get_output_port(), reference.get_input_port(1))
-    # The PI reads the command at every t_k and holds it: the ZOH_Th of Fig. 3.
+    # The PI reads the X, Y commands at every t_k and holds them (the ZOH_Th of Fig. 3);
+    # Z's velocity reference is a constant of the PI (Z holds its position).
     controller = add_velocity_loops(
-        builder, hardware, reference.get_output_port(), options, periods, hold_ticks=periods.ratio
+        builder,
+        hardware,
+        loop.velocity_command,
+        options,
+        periods,
+        hold_ticks=periods.ratio,
+        fixed_references_mps=[options.z_velocity_reference_mps],
     )
 
     export_loop_outputs(
@@ -132,7 +126,9 @@ def build_cartesian_diagram(scenario) -> Diagram:
         loop,
         target_position=x_t,
         robot_position=x_r,
-        robot_velocity=velocities.get_output_port(),
+        # [q; v] of X, Y, Z, exported as the plant outputs it (no selection system: every
+        # system costs each 1 kHz step something); the axes' velocities are v.
+        joint_state=gantry_state,
         actuator_force=controller.GetOutputPort("actuator_force"),
         estimated_velocity=controller.GetOutputPort("estimated_velocity"),
         **vision_exports,
@@ -186,10 +182,18 @@ def add_encoders(builder: DiagramBuilder, hardware, options):
 
 
 def add_velocity_loops(
-    builder: DiagramBuilder, hardware, reference, options, periods, *, hold_ticks: int = 1
+    builder: DiagramBuilder,
+    hardware,
+    reference,
+    options,
+    periods,
+    *,
+    hold_ticks: int = 1,
+    fixed_references_mps=(),
 ):
     """The PI velocity loops of X, Y, Z at T_s, from ``reference`` (m/s) to the actuators;
-    the reference is read every ``hold_ticks`` T_s and held.
+    the reference is read every ``hold_ticks`` T_s and held, and the last axes may take
+    constant references instead (``fixed_references_mps``).
 
     The PI reads the joint positions and counts them with the encoders' resolution
     itself (one system, not two Python calls, at 1 kHz)."""
@@ -205,6 +209,7 @@ def add_velocity_loops(
             initial_integral_N=[0.0, 0.0, hardware.z_carried_mass_kg * GRAVITY_MPS2],
             size=3,
             reference_period_ticks=hold_ticks,
+            fixed_references_mps=fixed_references_mps,
         ),
     )
     builder.Connect(reference, controller.GetInputPort("velocity_reference"))

@@ -43,7 +43,7 @@ class SimulationResult:
     predicted_target: np.ndarray  # m, x̂_t(k)
     diverged_at: float | None  # s, first time |x_r| > limit or non-finite; None if not
     wall_time_s: float
-    extras: dict = field(default_factory=dict)  # other logged outputs (robot_velocity, …)
+    extras: dict = field(default_factory=dict)  # other outputs by name (joint_state, …)
 
     @property
     def dx(self) -> np.ndarray:

@@ -106,6 +106,17 @@ def test_the_reference_is_read_every_n_ticks_and_held():
     np.testing.assert_allclose(integrals, np.cumsum(held) * ki * TS, rtol=1e-14)
 
 
+def test_fixed_references_take_the_last_axes():
+    pi = make(size=3, fixed_references_mps=[0.25], filter_time_constant_s=0.0)
+    assert pi.GetInputPort("velocity_reference").size() == 2
+    context = pi.CreateDefaultContext()
+    pi.GetInputPort("velocity_reference").FixValue(context, [0.5, -0.5])
+    pi.GetInputPort("joint_state").FixValue(context, np.zeros(6))  # at rest: e = v_ref
+    memory = pi.EvalUniquePeriodicDiscreteUpdate(context).get_vector(0).get_value()
+    np.testing.assert_array_equal(memory[9:12], [0.5, -0.5, 0.25])  # the references held
+    np.testing.assert_allclose(memory[6:9], np.array([0.5, -0.5, 0.25]) * 10000.0 * TS)
+
+
 def _mass_damper_oracle(m, b, kp, ki, limit, tau, steps, v_ref):
     """Exact ZOH discretisation of m dv/dt = F − b v under the same PI (written out here)."""
     decay = math.exp(-b / m * TS)
@@ -177,6 +188,11 @@ def test_closed_loop_on_a_mass_damper_matches_the_sampled_data_oracle_and_settle
         (dict(encoder_resolution_m=-1e-6), "encoder_resolution_m must be >= 0"),
         (dict(reference_period_ticks=0), "reference_period_ticks must be an integer >= 1"),
         (dict(reference_period_ticks=2.5), "reference_period_ticks must be an integer >= 1"),
+        (dict(fixed_references_mps=[0.0]), "fixed_references_mps must be fewer than 1 finite"),
+        (
+            dict(size=2, fixed_references_mps=[float("nan")]),
+            "fixed_references_mps must be fewer than 2 finite",
+        ),
     ],
 )
 def test_bad_arguments(overrides, message):

@@ -136,7 +136,8 @@ def _plot(results: dict[str, SimulationResult], path: Path, *, title: str) -> No
         velocity.plot(first.t, target_velocity[:, row], **TARGET_STYLE)
         for scheme, result in results.items():
             position.plot(result.t, result.x_r[:, row], **LINE_STYLES[scheme])
-            velocity.plot(result.t, result.extras["robot_velocity"][:, row], **LINE_STYLES[scheme])
+            joint_velocity = result.extras["joint_state"][:, 3 + row]  # [q; v] of X, Y, Z
+            velocity.plot(result.t, joint_velocity, **LINE_STYLES[scheme])
         limit = first.scenario.saturation
         if limit is not None:
             for sign in (-1, 1):

@@ -64,6 +64,8 @@ class VelocityPIController(LeafSystem):
         initial_integral_N: I(−1) per axis (N).
         size: number of axes.
         reference_period_ticks: n >= 1, read the reference every n ticks and hold it.
+        fixed_references_mps: constant velocity references of the last axes, which then
+            have no entry in ``velocity_reference`` (e.g. [0.0]: Z holds its position).
     """
 
     def __init__(
@@ -78,6 +80,7 @@ class VelocityPIController(LeafSystem):
         initial_integral_N=0.0,
         size: int = 1,
         reference_period_ticks: int = 1,
+        fixed_references_mps=(),
     ):
         super().__init__()
         self._period_s = check_period("period_s", period_s)
@@ -100,8 +103,20 @@ class VelocityPIController(LeafSystem):
         if isinstance(n, bool) or not isinstance(n, int) or n < 1:
             raise ValueError(f"reference_period_ticks must be an integer >= 1, got {n!r}")
         self._reference_period_ticks = float(n)
+        fixed = list(fixed_references_mps)
+        if len(fixed) >= size or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+            for v in fixed
+        ):
+            raise ValueError(
+                f"fixed_references_mps must be fewer than {size} finite numbers,"
+                f" got {fixed_references_mps!r}"
+            )
+        self._fixed_references = [float(v) for v in fixed]
 
-        self._reference_port = self.DeclareVectorInputPort("velocity_reference", size)
+        self._reference_port = self.DeclareVectorInputPort(
+            "velocity_reference", size - len(self._fixed_references)
+        )
         if not (isinstance(encoder_resolution_m, int | float) and encoder_resolution_m >= 0):
             raise ValueError(f"encoder_resolution_m must be >= 0, got {encoder_resolution_m!r}")
         self._resolution = float(encoder_resolution_m)
@@ -155,7 +170,7 @@ class VelocityPIController(LeafSystem):
         joint_state = self._joint_state_port.Eval(context).tolist()
         tick = state[-1]
         if tick % self._reference_period_ticks == 0.0:
-            references = self._reference_port.Eval(context).tolist()
+            references = self._reference_port.Eval(context).tolist() + self._fixed_references
         else:
             references = state[3 * m : 4 * m]
         r = self._resolution
