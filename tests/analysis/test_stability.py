@@ -9,7 +9,7 @@ import math
 import control
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from vs_drake.analysis import (
@@ -153,6 +153,11 @@ def test_bad_arguments_are_rejected():
 
 
 @settings(max_examples=60)
+# Found by this test in CI (the colleague roots lost digits to round-off coefficients
+# of the characteristic polynomial: a crossing missed, K_max = 0 or off by 1e-6).
+@example("proposed", "transfer_function", 0, 9, 1.0, 0.0, [0.0, 0.0, 0.03125])
+@example("proposed", "transfer_function", 0, 9, 1.0, 0.0, [0.0, 0.0, 0.046875])
+@example("proposed", "transfer_function", 0, 9, 1.0, 0.0, [0.0, 0.0390625, 0.0390625])
 @given(
     scheme=st.sampled_from(["proposed", "corke", "corke_predictive", "pd"]),
     robot=st.sampled_from(["integrator", "transfer_function"]),

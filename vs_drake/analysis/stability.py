@@ -232,10 +232,32 @@ def _crossing_angles(series: np.ndarray) -> np.ndarray:
         members = np.flatnonzero(degree == value)
         x = np.linalg.eigvals(_colleague_matrices(series[members, : value + 1]))
         real = (np.abs(x.imag) <= _REAL_ROOT_ATOL) & (np.abs(x.real) <= 1 + 1e-9)
-        angles[members[:, None], np.arange(value)] = np.where(
-            real, np.arccos(np.clip(x.real, -1.0, 1.0)), np.nan
+        theta = np.where(real, np.arccos(np.clip(x.real, -1.0, 1.0)), np.nan)
+        angles[members[:, None], np.arange(value)] = _polish_angles(
+            series[members, : value + 1], theta
         )
     return angles
+
+
+def _polish_angles(series: np.ndarray, theta: np.ndarray) -> np.ndarray:
+    """Newton steps on S(cos θ) = Σ c_k cos(kθ) = 0 from the colleague roots θ (B, R).
+
+    The eigenvalues lose digits when the series has coefficients near the trim level
+    (round-off left by the characteristic polynomial's construction): an angle off by
+    1e-6 rad gives a crossing gain with a relative imaginary part of 1e-6, read as
+    complex, and a missed crossing. A step is kept only where it is small (a root near
+    a double one converges slowly, and must not wander to another root)."""
+    k = np.arange(series.shape[1])
+    polished = theta.copy()
+    for _ in range(3):
+        phase = polished[:, :, None] * k  # (B, R, K)
+        value = np.einsum("bk,brk->br", series, np.cos(phase))
+        slope = -np.einsum("bk,brk->br", series * k, np.sin(phase))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = value / slope
+        usable = np.isfinite(step) & (np.abs(step) < 1e-4)
+        polished = np.where(usable, polished - step, polished)
+    return np.where(np.isnan(theta), np.nan, np.clip(polished, 0.0, math.pi))
 
 
 def _colleague_matrices(c: np.ndarray) -> np.ndarray:
