@@ -185,7 +185,6 @@ def simulate(
         configure_simulator(simulator, scenario)
     root_context = simulator.get_mutable_context()
     context = loop.GetMyContextFromRoot(root_context)
-    robot_position = loop.GetOutputPort("robot_position")
     num_samples = periods.num_samples(scenario.t_final)
     rows = {port.get_name(): [] for port in ports}
     times = []
@@ -196,16 +195,17 @@ def simulate(
         visualizer.StartRecording(False)
     for k in range(num_samples):
         # AdvanceTo(t_k) ends at t_k after its publishes, before its updates: the outputs
-        # read here are the step-k values (k·T_h is exactly the instant Drake's periodic
+        # read here are the step-k values (kinematic_time is the instant Drake's periodic
         # events compute, so the run stops on it, not an ulp off).
-        t_k = k * periods.kinematic_s
+        t_k = periods.kinematic_time(k)
         if k:
             simulator.AdvanceTo(t_k)
         times.append(t_k)
         for port in ports:
             rows[port.get_name()].append(port.Eval(context))
         # Plain comparisons: NaN fails them. The sample that diverged is kept.
-        if not all(-b <= x <= b for x, b in zip(robot_position.Eval(context), limits, strict=True)):
+        robot_position = rows["robot_position"][-1]
+        if not all(-b <= x <= b for x, b in zip(robot_position, limits, strict=True)):
             diverged_at = t_k
             break
     wall = time.perf_counter() - start

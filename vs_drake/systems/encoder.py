@@ -8,15 +8,17 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from vs_drake.validation import check_size
 
-__all__ = ["Encoder", "quantize"]
+__all__ = ["Encoder", "encoder_reading", "quantize"]
+
+
+def encoder_reading(q: float, resolution_m: float) -> float:
+    """r·round(q/r): the position a resolution-r encoder reports (r = 0: q itself)."""
+    return resolution_m * round(q / resolution_m) if resolution_m > 0 else q
 
 
 def quantize(values, resolution_m: float) -> list[float]:
-    """r·round(q/r) for each q (r = 0: unchanged). Scalar arithmetic, for short vectors."""
-    if resolution_m <= 0:
-        return list(values)
-    r = resolution_m
-    return [r * round(q / r) for q in values]
+    """:func:`encoder_reading` of each q. Scalar arithmetic, for short vectors."""
+    return [encoder_reading(q, resolution_m) for q in values]
 
 
 class Encoder(LeafSystem):

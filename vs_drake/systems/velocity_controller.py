@@ -7,6 +7,7 @@ import math
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
+from vs_drake.systems.encoder import encoder_reading
 from vs_drake.validation import check_axis_vector, check_period, check_size
 
 __all__ = ["VelocityPIController"]
@@ -177,8 +178,7 @@ class VelocityPIController(LeafSystem):
         inverse_period = 1.0 / self._period_s if tick else 0.0
         positions, velocities, integrals, forces = [], [], [], []
         for i, (kp, ki_ts, limit, pole) in enumerate(self._axis_constants):
-            q = joint_state[i]
-            position = r * round(q / r) if r else q
+            position = encoder_reading(joint_state[i], r)
             velocity = pole * state[m + i] + (1.0 - pole) * (position - state[i]) * inverse_period
             error = references[i] - velocity
             integral = state[2 * m + i]
