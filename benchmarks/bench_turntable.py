@@ -20,6 +20,8 @@ import subprocess
 import sys
 import time
 
+from machine_reference import reference_ms
+
 from vs_drake.scenario import load_scenario
 from vs_drake.simulate import simulate
 
@@ -71,6 +73,7 @@ def main():
     args = parser.parse_args()
     if args.instructions and shutil.which("valgrind") is None:
         parser.error("--instructions needs valgrind (apt-get install valgrind)")
+    print(f"machine reference (benchmarks/machine_reference.py): {reference_ms():.1f} ms")
     for scheme in ("proposed", "corke"):
         scenario = load_scenario(args.scenario, [f"scheme={scheme}", "t_final=10"])
         simulate(scenario)  # warm-up
@@ -86,6 +89,7 @@ def main():
             f" (best {10 / min(walls):.1f}); process CPU median {statistics.median(cpus):.3f} s"
             " (target: real-time factor >= 25)"
         )
+        print(f"machine reference after: {reference_ms():.1f} ms")
         if args.instructions:
             per_second = counted_instructions(args.scenario, scheme, 1.04) - counted_instructions(
                 args.scenario, scheme, 0.04

@@ -15,6 +15,7 @@ import statistics
 import time
 
 import numpy as np
+from machine_reference import reference_ms
 
 from vs_drake.builder import build_diagram
 from vs_drake.scenario import load_scenario
@@ -51,6 +52,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
+    print(f"machine reference (benchmarks/machine_reference.py): {reference_ms():.1f} ms")
     geometric = median_wall(load_scenario("fig11", ["t_final=10"]), args.repeats)
     print(
         f"geometric: 10 s simulated in {geometric:.2f} s -> real-time factor {10 / geometric:.1f}"
@@ -66,6 +68,7 @@ def main():
             f" {frames} images = {100 * frames * image_s / wall:.0f} % of the wall time;"
             f" the vision chain adds {wall - geometric:.2f} s to the geometric run"
         )
+    print(f"machine reference after: {reference_ms():.1f} ms")
 
 
 if __name__ == "__main__":
