@@ -1,6 +1,11 @@
 """The camera chain of Section 6: calibration, rendered vs synthetic vs projected, tracking."""
 
 import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -17,26 +22,67 @@ F_PX, HEIGHT_M, CENTRE = 400.0, 1.0, (319.5, 239.5)
 
 
 def projected(result):
+    """The marker's pixel by the hand-written pinhole model."""
     offset = result.x_t - result.x_r  # marker relative to the camera, world X and Y
     return np.column_stack(
         [CENTRE[0] + F_PX * offset[:, 0] / HEIGHT_M, CENTRE[1] - F_PX * offset[:, 1] / HEIGHT_M]
     )
 
 
+CAMERAS = {  # name: the scenario settings of that camera
+    "rendered": ["camera=rendered"],  # RenderEngineVtk through EGL
+    "rendered_gl": ["camera=rendered", "vision.render_engine=gl"],  # RenderEngineGl (X)
+    "synthetic": ["camera=synthetic"],
+}
+HAS_X = bool(os.environ.get("DISPLAY")) or shutil.which("Xvfb") is not None
+
+
+REVOLUTION = ["saturation=1e-9", "x_r0=[0, 0]", "t_final=2.5"]
+
+
+class Revolution:
+    """What the tests read of a run: x_t, x_r and the detector's extras."""
+
+    def __init__(self, x_t, x_r, extras):
+        self.x_t, self.x_r, self.extras = np.asarray(x_t), np.asarray(x_r), extras
+
+
 def one_revolution(camera):
     """The camera held above the axle (commands saturated at 1 nm/s) while the marker
     goes round once: its image circles the centre at 0.177 m × 400 px/m = 71 px, and the
-    two cameras see the same scene sample by sample."""
-    return simulate(
-        load_scenario(
-            "fig11", [f"camera={camera}", "saturation=1e-9", "x_r0=[0, 0]", "t_final=2.5"]
-        )
+    cameras see the same scene sample by sample. RenderEngineGl runs in a process of its
+    own: its GLX context cannot share one with VTK's EGL context."""
+    settings = CAMERAS[camera] + REVOLUTION
+    if camera != "rendered_gl":
+        result = simulate(load_scenario("fig11", settings))
+        return Revolution(result.x_t, result.x_r, result.extras)
+    script = (
+        "import json, sys\n"
+        "from vs_drake.scenario import load_scenario\n"
+        "from vs_drake.simulate import simulate\n"
+        "r = simulate(load_scenario('fig11', sys.argv[1:]))\n"
+        "print(json.dumps({'x_t': r.x_t.tolist(), 'x_r': r.x_r.tolist(),"
+        " 'centroid_px': r.extras['centroid_px'].tolist(),"
+        " 'valid': r.extras['valid'].tolist()}))\n"
     )
+    out = subprocess.run(
+        [sys.executable, "-c", script, *settings], capture_output=True, text=True, check=True
+    )
+    data = json.loads(out.stdout.strip().splitlines()[-1])
+    extras = {key: np.asarray(data[key]) for key in ("centroid_px", "valid")}
+    return Revolution(data["x_t"], data["x_r"], extras)
 
 
 @pytest.fixture(scope="module")
 def revolutions():
-    return {camera: one_revolution(camera) for camera in ("rendered", "synthetic")}
+    available = [c for c in CAMERAS if c != "rendered_gl" or HAS_X]
+    return {camera: one_revolution(camera) for camera in available}
+
+
+def _revolution(revolutions, camera):
+    if camera not in revolutions:
+        pytest.skip("RenderEngineGl needs an X display or Xvfb (apt-get install xvfb)")
+    return revolutions[camera]
 
 
 def test_calibration_is_400_px_per_m_about_the_image_centre():
@@ -49,9 +95,9 @@ def test_calibration_is_400_px_per_m_about_the_image_centre():
     np.testing.assert_allclose(result.extras["centroid_px"][0], CENTRE, atol=0.01)
 
 
-@pytest.mark.parametrize("camera", ["rendered", "synthetic"])
+@pytest.mark.parametrize("camera", list(CAMERAS))
 def test_centroid_within_one_pixel_of_the_projection_over_a_revolution(revolutions, camera):
-    result = revolutions[camera]
+    result = _revolution(revolutions, camera)
     assert result.extras["valid"].all()
     error = np.abs(result.extras["centroid_px"] - projected(result))
     assert error.max() <= 1.0, error.max()
@@ -60,13 +106,22 @@ def test_centroid_within_one_pixel_of_the_projection_over_a_revolution(revolutio
     np.testing.assert_allclose(radius, 0.177 * 400, atol=1.0)
 
 
-def test_rendered_and_synthetic_agree_within_one_pixel(revolutions):
-    np.testing.assert_allclose(revolutions["rendered"].x_r, revolutions["synthetic"].x_r, atol=1e-8)
-    difference = np.abs(
-        revolutions["rendered"].extras["centroid_px"]
-        - revolutions["synthetic"].extras["centroid_px"]
-    )
+@pytest.mark.parametrize("rendered", ["rendered", "rendered_gl"])
+def test_rendered_and_synthetic_agree_within_one_pixel(revolutions, rendered):
+    image, synthetic = _revolution(revolutions, rendered), revolutions["synthetic"]
+    np.testing.assert_allclose(image.x_r, synthetic.x_r, atol=1e-8)
+    difference = np.abs(image.extras["centroid_px"] - synthetic.extras["centroid_px"])
     assert difference.max() <= 1.0, difference.max()
+
+
+def test_one_render_engine_per_process():
+    from vs_drake.builder import build_diagram
+    from vs_drake.vision import RenderingUnavailableError
+
+    build_diagram(load_scenario("fig11", ["camera=rendered"]))  # VTK through EGL
+    gl = load_scenario("fig11", ["camera=rendered", "vision.render_engine=gl"])
+    with pytest.raises(RenderingUnavailableError, match="use one render engine per process"):
+        build_diagram(gl)
 
 
 def test_fig11_with_the_rendered_camera_tracks_like_the_geometric_one():

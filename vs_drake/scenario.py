@@ -49,6 +49,7 @@ TURNTABLE_TARGET = "turntable"  # the target of robot: cartesian_urdf
 INTEGRATION_SCHEMES = ("runge_kutta2", "runge_kutta3", "runge_kutta5", "semi_explicit_euler")
 CAMERAS = ("geometric", "rendered", "synthetic")
 RENDER_BACKENDS = ("EGL", "GLX")
+RENDER_ENGINES = ("vtk", "gl")
 PREDICTORS = tuple(PREDICTOR_KINDS)
 MAX_SAMPLES = 10_000_000  # kinematic samples in a run
 MAX_FAST_STEPS = 100_000_000  # low-level steps in a run
@@ -100,6 +101,10 @@ class VisionOptions:
     width_px: int = 640
     height_px: int = 480
     focal_px: float = 400.0  # 400 px/m on the turntable plane, 1 m below the camera
+    # camera: rendered's renderer: vtk (RenderEngineVtk, headless through EGL) | gl
+    # (RenderEngineGl: about 3× faster here, but through GLX: it needs an X display, and
+    # starts a private Xvfb when DISPLAY is unset — see vs_drake/virtual_display.py)
+    render_engine: str = "vtk"
     render_backend: str = "EGL"  # RenderEngineVtk backend for camera: rendered
     min_area_px: float = 20.0  # smaller blobs are not the marker
     # Real-world effects, off by default, drawn from (seed, frame index):
@@ -496,6 +501,8 @@ def _validate_vision(v: VisionOptions) -> None:
         value = getattr(v, key)
         if not (math.isfinite(value) and value > 0):
             fail(key, "must be > 0", value)
+    if v.render_engine not in RENDER_ENGINES:
+        fail("render_engine", f"must be one of {' | '.join(RENDER_ENGINES)}", v.render_engine)
     if v.render_backend not in RENDER_BACKENDS:
         fail("render_backend", f"must be one of {' | '.join(RENDER_BACKENDS)}", v.render_backend)
     if not (math.isfinite(v.pixel_noise_std_px) and v.pixel_noise_std_px >= 0):

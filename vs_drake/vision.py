@@ -16,7 +16,9 @@ point at u_corner = f·X/Z + c_x. OpenCV's moments, and our pixel coordinates, p
 pixel-centre coordinates. (Drake's field-of-view constructor uses W/2 − 1/2, which
 is half a pixel off centre in its own convention.)
 
-``camera: rendered`` renders with RenderEngineVtk (EGL, headless); ``camera:
+``camera: rendered`` renders with RenderEngineVtk (EGL, headless) or, with
+``vision.render_engine: gl``, RenderEngineGl (GLX: an X display, Xvfb when headless;
+no anti-aliasing pass, about 3× faster on Mesa's software renderer); ``camera:
 synthetic`` draws the turntable's discs with OpenCV from the same projection, for speed
 and for machines without EGL; ``camera: geometric`` (no image) measures Δx exactly.
 """
@@ -31,8 +33,10 @@ from pydrake.geometry import (
     ColorRenderCamera,
     DepthRange,
     DepthRenderCamera,
+    MakeRenderEngineGl,
     MakeRenderEngineVtk,
     RenderCameraCore,
+    RenderEngineGlParams,
     RenderEngineVtkParams,
 )
 from pydrake.math import RigidTransform
@@ -41,6 +45,7 @@ from pydrake.systems.sensors import CameraInfo, RgbdSensor
 
 from vs_drake.systems.blob_detector import BlobDetector
 from vs_drake.systems.synthetic_camera import SyntheticCamera, discs_of_body
+from vs_drake.virtual_display import DisplayUnavailableError, ensure_display
 
 __all__ = [
     "CameraModel",
@@ -51,8 +56,8 @@ __all__ = [
     "project_point",
 ]
 
-RENDERER_NAME = "vtk"
-BACKGROUND_RGBA = (204, 229, 255, 255)  # RenderEngineVtk's default clear colour
+RENDERER_NAME = "renderer"
+BACKGROUND_RGBA = (204, 229, 255, 255)  # the default clear colour of both render engines
 
 
 class RenderingUnavailableError(RuntimeError):
@@ -137,17 +142,7 @@ def _height_above_turntable(plant, options) -> float:
 
 
 def _add_rendered_camera(builder, hardware, camera_frame, X_BC, intrinsics, vision):
-    params = RenderEngineVtkParams()
-    params.backend = vision.render_backend
-    try:
-        hardware.scene_graph.AddRenderer(RENDERER_NAME, MakeRenderEngineVtk(params))
-    except RuntimeError as error:
-        reason = str(error).strip().splitlines()[0]
-        raise RenderingUnavailableError(
-            f"camera: rendered could not start a {vision.render_backend} renderer ({reason});"
-            " headless rendering needs EGL with Mesa (Debian: apt-get install libegl1"
-            " libgl1-mesa-dri), or use --set camera=synthetic"
-        ) from None
+    _add_renderer(hardware.scene_graph, vision)
     core = RenderCameraCore(RENDERER_NAME, intrinsics, ClippingRange(0.05, 10.0), RigidTransform())
     sensor = builder.AddNamedSystem(
         "camera",
@@ -160,6 +155,49 @@ def _add_rendered_camera(builder, hardware, camera_frame, X_BC, intrinsics, visi
     )
     builder.Connect(hardware.scene_graph.get_query_output_port(), sensor.query_object_input_port())
     return sensor.color_image_output_port()
+
+
+# The render engine kind this process has started: EGL (VTK) and GLX (RenderEngineGl)
+# contexts do not mix in one process (the second one crashes or fails every frame).
+_engine_in_process: list[str] = []
+
+
+def _add_renderer(scene_graph, vision) -> None:
+    """RenderEngineVtk (EGL or GLX) or RenderEngineGl, or a one-line error saying why not."""
+    kind = "RenderEngineGl" if vision.render_engine == "gl" else f"{vision.render_backend} VTK"
+    if _engine_in_process and _engine_in_process[0] != kind:
+        raise RenderingUnavailableError(
+            f"camera: rendered: this process already renders with {_engine_in_process[0]},"
+            f" and {kind} cannot share a process with it: use one render engine per process"
+        )
+    _add_engine(scene_graph, vision)
+    _engine_in_process[:] = [kind]
+
+
+def _add_engine(scene_graph, vision) -> None:
+    if vision.render_engine == "gl":
+        try:
+            ensure_display()
+            scene_graph.AddRenderer(RENDERER_NAME, MakeRenderEngineGl(RenderEngineGlParams()))
+            return
+        except (DisplayUnavailableError, RuntimeError) as error:
+            reason = str(error).strip().splitlines()[0]
+            raise RenderingUnavailableError(
+                f"camera: rendered could not start RenderEngineGl ({reason}); it renders"
+                " through an X display (headless: apt-get install xvfb), or use"
+                " --set vision.render_engine=vtk"
+            ) from None
+    params = RenderEngineVtkParams()
+    params.backend = vision.render_backend
+    try:
+        scene_graph.AddRenderer(RENDERER_NAME, MakeRenderEngineVtk(params))
+    except RuntimeError as error:
+        reason = str(error).strip().splitlines()[0]
+        raise RenderingUnavailableError(
+            f"camera: rendered could not start a {vision.render_backend} renderer ({reason});"
+            " headless rendering needs EGL with Mesa (Debian: apt-get install libegl1"
+            " libgl1-mesa-dri), or use --set camera=synthetic"
+        ) from None
 
 
 def project_point(X_WC: RigidTransform, p_W, intrinsics: CameraInfo) -> np.ndarray:
