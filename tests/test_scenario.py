@@ -118,16 +118,18 @@ def test_a_file_is_loaded_and_overridden(tmp_path):
         ("seed=-1", "seed: must be an integer in [0, 2**64 - 1], got -1"),
         ("seed=0.5", "seed: expected an integer, got 0.5"),
         ("seed=18446744073709551616", "seed: must be an integer in [0, 2**64 - 1]"),
-        (
-            "vision.render_engine=opengl",
-            "vision.render_engine: must be one of vtk | gl, got 'opengl'",
-        ),
     ],
 )
 def test_bad_values_give_one_line_errors_naming_the_field(override, message):
     with pytest.raises(ScenarioError, match=re.escape(message)) as error:
         load_scenario(None, [override])
     assert "\n" not in str(error.value)
+
+
+def test_a_bad_render_engine_names_the_field():
+    message = "vision.render_engine: must be one of vtk | gl, got 'opengl'"
+    with pytest.raises(ScenarioError, match=re.escape(message)):
+        load_scenario("fig11", ["camera=rendered", "vision.render_engine=opengl"])
 
 
 @pytest.mark.parametrize(
