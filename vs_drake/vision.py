@@ -176,27 +176,25 @@ def _add_renderer(scene_graph, vision) -> None:
 
 def _add_engine(scene_graph, vision) -> None:
     if vision.render_engine == "gl":
-        try:
-            ensure_display()
-            scene_graph.AddRenderer(RENDERER_NAME, MakeRenderEngineGl(RenderEngineGlParams()))
-            return
-        except (DisplayUnavailableError, RuntimeError) as error:
-            reason = str(error).strip().splitlines()[0]
-            raise RenderingUnavailableError(
-                f"camera: rendered could not start RenderEngineGl ({reason}); it renders"
-                " through an X display (headless: apt-get install xvfb), or use"
-                " --set vision.render_engine=vtk"
-            ) from None
-    params = RenderEngineVtkParams()
-    params.backend = vision.render_backend
+        name = "RenderEngineGl"
+        advice = "it renders through an X display, or use --set vision.render_engine=vtk"
+    else:
+        name = f"a {vision.render_backend} renderer"
+        advice = "headless rendering needs EGL with Mesa (Debian: apt-get install libegl1"
+        advice += " libgl1-mesa-dri), or use --set camera=synthetic"
     try:
-        scene_graph.AddRenderer(RENDERER_NAME, MakeRenderEngineVtk(params))
-    except RuntimeError as error:
+        if vision.render_engine == "gl":
+            ensure_display()
+            engine = MakeRenderEngineGl(RenderEngineGlParams())
+        else:
+            params = RenderEngineVtkParams()
+            params.backend = vision.render_backend
+            engine = MakeRenderEngineVtk(params)
+        scene_graph.AddRenderer(RENDERER_NAME, engine)
+    except (DisplayUnavailableError, RuntimeError) as error:
         reason = str(error).strip().splitlines()[0]
         raise RenderingUnavailableError(
-            f"camera: rendered could not start a {vision.render_backend} renderer ({reason});"
-            " headless rendering needs EGL with Mesa (Debian: apt-get install libegl1"
-            " libgl1-mesa-dri), or use --set camera=synthetic"
+            f"camera: rendered could not start {name} ({reason}); {advice}"
         ) from None
 
 
