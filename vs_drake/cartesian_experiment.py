@@ -11,7 +11,7 @@ loops at T_s = T_h/n (1 ms with n = 40), their instants coinciding exactly::
      │ │                            kinematic loop (V(z), E(z), controller, K_x, K_y)
      │ ▼ gantry state                                           │ ẋ_rCont(k)
      ├── force ── "velocity_controller" PI at T_s ◄───────────────────────┘
-     │     (reads ẋ_rCont of X, Y at every t_k and holds it: the ZOH_Th; Z's reference: 0)
+     │     (reads ẋ_rCont of X, Y at each t_k, holds it: the ZOH_Th; Z: a constant)
      └── "turntable_drive" b_t·ω (with the joint's damping b_t: the speed servo)
 
 X and Y each run their own kinematic loop (their own K); Z holds its position (its

@@ -60,7 +60,8 @@ def add_cartesian_plant(builder: DiagramBuilder, options) -> CartesianPlant:
     gantry = _load(parser, options.gantry_model)
     turntable = _load(parser, options.turntable_model)
     spin = _joint(plant, options.turntable_joint, turntable, "turntable_model")
-    spin.set_default_damping(options.turntable_drive_gain_Nms_per_rad)  # the servo's −b_t·φ̇
+    # The servo's −b_t·φ̇, added to whatever damping the turntable model declares itself.
+    spin.set_default_damping(spin.default_damping() + options.turntable_drive_gain_Nms_per_rad)
     plant.Finalize()
     for body_index in plant.GetFloatingBaseBodies():
         body = plant.get_body(body_index)

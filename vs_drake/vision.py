@@ -164,7 +164,7 @@ _engine_in_process: list[str] = []
 
 def _add_renderer(scene_graph, vision) -> None:
     """RenderEngineVtk (EGL or GLX) or RenderEngineGl, or a one-line error saying why not."""
-    kind = "RenderEngineGl" if vision.render_engine == "gl" else f"{vision.render_backend} VTK"
+    kind = "RenderEngineGl" if vision.render_engine == "gl" else "RenderEngineVtk"
     if _engine_in_process and _engine_in_process[0] != kind:
         raise RenderingUnavailableError(
             f"camera: rendered: this process already renders with {_engine_in_process[0]},"

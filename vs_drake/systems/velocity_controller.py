@@ -23,8 +23,9 @@ class VelocityPIController(LeafSystem):
 
     .. math::
 
-        v_{ref}(j) &= r\big(n \lfloor j/n \rfloor\big)
-            \quad\text{(the reference input, sampled every } n \text{ ticks and held)} \\
+        v_{ref}(j) &= w\big(n \lfloor j/n \rfloor\big)
+            \quad\text{(} w \text{: the reference input, sampled every } n
+            \text{ ticks and held)} \\
         \hat v(j) &= M(z)\,p = \frac{p(j) - p(j-1)}{T_s}
             \quad\text{(backward Euler, Section 2)} \\
         v_f(j) &= a\,v_f(j-1) + (1 - a)\,\hat v(j), \quad a = e^{-T_s/\tau}
