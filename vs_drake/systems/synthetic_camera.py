@@ -108,10 +108,12 @@ class SyntheticCamera(LeafSystem):
             self._draw,
         )
 
-    def project(self, poses, disc: Disc) -> tuple[float, float, float, float]:
-        """(u, v, r, Z) of a disc for the given body poses."""
-        X_WC = poses[self._camera_body].multiply(self._X_BC)
-        p_C = X_WC.inverse().multiply(poses[disc.body_index].multiply(disc.center_B))
+    def project(self, poses, disc: Disc, X_CW: RigidTransform | None = None):
+        """(u, v, r, Z) of a disc for the given body poses (``X_CW``: the world in the
+        camera frame, if already computed for these poses)."""
+        if X_CW is None:
+            X_CW = poses[self._camera_body].multiply(self._X_BC).inverse()
+        p_C = X_CW.multiply(poses[disc.body_index].multiply(disc.center_B))
         depth = float(p_C[2])
         info = self._info
         # Pixel-centre coordinates: Drake's principal point is measured from the corner.
@@ -124,7 +126,8 @@ class SyntheticCamera(LeafSystem):
         image = value.get_mutable_value()
         pixels = image.mutable_data
         np.copyto(pixels, self._background)
-        projected = [(self.project(poses, disc), disc.rgba) for disc in self._discs]
+        X_CW = poses[self._camera_body].multiply(self._X_BC).inverse()  # once per image
+        projected = [(self.project(poses, disc, X_CW), disc.rgba) for disc in self._discs]
         scale = 1 << _SUBPIXEL_BITS
         for (u, v, radius, depth), rgba in sorted(projected, key=lambda item: -item[0][3]):
             if depth <= 0:
